@@ -1,0 +1,43 @@
+// A rendered frame on the CPU: linear RGBA in float, row 0 at the top, plus an optional
+// per-pixel region id from the CPU reference (equal ids = the image is continuous between them).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+#include <glm/glm.hpp>
+
+#include "result.h"
+
+namespace texmap {
+
+// Region id of a pixel that itself straddles a discontinuity (e.g. a downsampled block whose
+// samples had different ids); comparison treats its neighbourhood as a discontinuity.
+inline constexpr uint32_t kMixedRegion = 0xFFFFFF;
+
+struct Frame {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec4> rgba;   // linear, width * height, row-major from the top row
+    std::vector<uint32_t> region;  // empty, or width * height region ids (reference frames)
+
+    Frame() = default;
+    Frame(int w, int h) : width(w), height(h), rgba(size_t(w) * h, glm::vec4(0.0f)) {}
+    glm::vec4& at(int x, int y) { return rgba[size_t(y) * width + x]; }
+    const glm::vec4& at(int x, int y) const { return rgba[size_t(y) * width + x]; }
+    bool hasRegions() const { return region.size() == rgba.size() && !region.empty(); }
+};
+
+// Writes .png (sRGB-encoded 8-bit, IEC 61966-2-1) or .exr (linear half float; the region ids, if
+// any, as an extra 32-bit float channel "region"). Writes to a temporary file and renames it, so a
+// failure leaves no partial output.
+Status writeFrame(const std::string& path, const Frame& frame);
+// Reads .png/.jpg (decoded from sRGB to linear) or .exr/.hdr (linear), with "region" if present.
+Result<Frame> readFrame(const std::string& path);
+
+// Box-filters a frame rendered at (factor*w) x (factor*h) down to w x h (supersampling).
+// A block keeps its region id when all its samples agree, else it gets kMixedRegion. Columns and
+// rows beyond the last whole block are dropped; factor <= 1 returns a copy.
+Frame downsample(const Frame& frame, int factor);
+
+}  // namespace texmap

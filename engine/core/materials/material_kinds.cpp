@@ -1,0 +1,20 @@
+// The list of material kinds. A new kind adds its file in this folder and one line here.
+#include "../material_kind.h"
+#include "stripes.h"
+#include "tiles.h"
+
+namespace texmap {
+
+std::vector<const MaterialKind*> allMaterialKinds() {
+    static const StripesKind stripes;
+    static const TilesKind tiles;
+    return {&stripes, &tiles};
+}
+
+const MaterialKind* findMaterialKind(std::string_view name) {
+    for (const MaterialKind* kind : allMaterialKinds())
+        if (kind->name() == name) return kind;
+    return nullptr;
+}
+
+}  // namespace texmap

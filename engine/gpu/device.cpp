@@ -1,0 +1,282 @@
+#include "device.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "vk_check.h"
+
+namespace texmap {
+
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kNoDriverHint =
+    "no Vulkan device: no Vulkan driver is installed or none could be loaded; install the "
+    "Debian package mesa-vulkan-drivers (lavapipe, the CPU driver) or your GPU's driver";
+
+bool layerInstalled(const char* name) {
+    uint32_t count = 0;
+    if (vkEnumerateInstanceLayerProperties(&count, nullptr) != VK_SUCCESS) return false;
+    std::vector<VkLayerProperties> layers(count);
+    vkEnumerateInstanceLayerProperties(&count, layers.data());
+    for (const auto& l : layers)
+        if (std::strcmp(l.layerName, name) == 0) return true;
+    return false;
+}
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+    switch (type) {
+        case VK_PHYSICAL_DEVICE_TYPE_CPU:
+            return "cpu";
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+            return "discrete";
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+            return "integrated";
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+            return "virtual";
+        default:
+            return "other";
+    }
+}
+
+PhysicalDeviceInfo describe(VkPhysicalDevice device, uint32_t index) {
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(device, &props);
+    PhysicalDeviceInfo info;
+    info.index = index;
+    info.name = props.properties.deviceName;
+    info.type = deviceTypeName(props.properties.deviceType);
+    info.driver = std::string(driver.driverName) + " " + driver.driverInfo;
+    info.apiVersion = props.properties.apiVersion;
+    return info;
+}
+
+Result<VkInstance> createInstance(bool validate, bool* validationOn) {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "texmap";
+    app.apiVersion = VK_API_VERSION_1_3;
+    std::vector<const char*> layers, extensions;
+    *validationOn = validate && layerInstalled(kValidationLayer);
+    if (*validationOn) {
+        layers.push_back(kValidationLayer);
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    info.enabledLayerCount = uint32_t(layers.size());
+    info.ppEnabledLayerNames = layers.data();
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
+    VkInstance instance = VK_NULL_HANDLE;
+    VkResult r = vkCreateInstance(&info, nullptr, &instance);
+    if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+        return makeError(std::string(kNoDriverHint) + " (vkCreateInstance: " + vkResultName(r) +
+                         ")");
+    TEXMAP_VK(r);
+    return instance;
+}
+
+Result<std::vector<VkPhysicalDevice>> enumerate(VkInstance instance) {
+    uint32_t count = 0;
+    VkResult r = vkEnumeratePhysicalDevices(instance, &count, nullptr);
+    if (r == VK_ERROR_INITIALIZATION_FAILED || (r == VK_SUCCESS && count == 0))
+        return makeError(std::string(kNoDriverHint) + " (the loader found no physical device)");
+    TEXMAP_VK(r);
+    std::vector<VkPhysicalDevice> devices(count);
+    TEXMAP_VK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+    return devices;
+}
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+Result<uint32_t> choose(const std::vector<VkPhysicalDevice>& devices, const std::string& wanted) {
+    std::vector<PhysicalDeviceInfo> infos;
+    for (uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describe(devices[i], i));
+    std::string list;
+    for (const auto& d : infos)
+        list += "\n  " + std::to_string(d.index) + ": " + d.name + " (" + d.type + ")";
+    if (wanted.empty()) {
+        for (const auto& d : infos)
+            if (d.type == "cpu") return d.index;
+        return 0u;
+    }
+    bool numeric = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), ::isdigit);
+    if (numeric) {
+        unsigned long index = std::stoul(wanted);
+        if (index < infos.size()) return uint32_t(index);
+        return makeError("no Vulkan device with index " + wanted + "; devices:" + list);
+    }
+    for (const auto& d : infos)
+        if (lower(d.name).find(lower(wanted)) != std::string::npos) return d.index;
+    return makeError("no Vulkan device named like \"" + wanted + "\"; devices:" + list);
+}
+
+}  // namespace
+
+VKAPI_ATTR VkBool32 VKAPI_CALL Context::onValidationMessage(
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+    auto* self = static_cast<Context*>(user);
+    if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+        self->validationMessages_.fetch_add(1);
+        std::fprintf(
+            stderr, "validation %s: %s\n",
+            severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
+            data->pMessage);
+    }
+    return VK_FALSE;
+}
+
+Result<std::unique_ptr<Context>> Context::create(const DeviceOptions& options) {
+    std::unique_ptr<Context> ctx(new Context());
+    bool validationOn = false;
+    TEXMAP_TRY_ASSIGN(ctx->instance_, createInstance(options.validate, &validationOn));
+    ctx->validationState_ = validationOn ? "enabled"
+                            : layerInstalled(kValidationLayer)
+                                ? "installed but not enabled"
+                                : "not installed (Debian package vulkan-validationlayers)";
+    if (validationOn) {
+        VkDebugUtilsMessengerCreateInfoEXT info{
+            VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+        info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+        info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+        info.pfnUserCallback = &Context::onValidationMessage;
+        info.pUserData = ctx.get();
+        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
+        if (!create)
+            return makeError(
+                "validation layer is installed but vkCreateDebugUtilsMessengerEXT is missing");
+        TEXMAP_VK(create(ctx->instance_, &info, nullptr, &ctx->messenger_));
+    }
+
+    TEXMAP_TRY_ASSIGN(std::vector<VkPhysicalDevice> devices, enumerate(ctx->instance_));
+    TEXMAP_TRY_ASSIGN(uint32_t chosen, choose(devices, options.device));
+    ctx->physical_ = devices[chosen];
+    ctx->info_ = describe(ctx->physical_, chosen);
+    vkGetPhysicalDeviceProperties(ctx->physical_, &ctx->properties_);
+    vkGetPhysicalDeviceFeatures(ctx->physical_, &ctx->features_);
+    vkGetPhysicalDeviceMemoryProperties(ctx->physical_, &ctx->memory_);
+    if (ctx->properties_.apiVersion < VK_API_VERSION_1_3)
+        return makeError("Vulkan device \"" + ctx->info_.name + "\" supports Vulkan " +
+                         std::to_string(VK_API_VERSION_MAJOR(ctx->properties_.apiVersion)) + "." +
+                         std::to_string(VK_API_VERSION_MINOR(ctx->properties_.apiVersion)) +
+                         "; texmap needs 1.3 (dynamic rendering, synchronization2)");
+
+    // One queue that does graphics and compute (and so transfers).
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &familyCount, families.data());
+    bool found = false;
+    for (uint32_t i = 0; i < familyCount && !found; ++i) {
+        const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+        if ((families[i].queueFlags & need) == need && families[i].timestampValidBits > 0) {
+            ctx->queueFamily_ = i;
+            found = true;
+        }
+    }
+    if (!found)
+        return makeError("Vulkan device \"" + ctx->info_.name +
+                         "\" has no queue family with graphics, compute and timestamps");
+
+    float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queueInfo.queueFamilyIndex = ctx->queueFamily_;
+    queueInfo.queueCount = 1;
+    queueInfo.pQueuePriorities = &priority;
+    VkPhysicalDeviceVulkan13Features features13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    features13.dynamicRendering = VK_TRUE;
+    features13.synchronization2 = VK_TRUE;
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+    features.features.samplerAnisotropy = ctx->features_.samplerAnisotropy;
+    VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+    deviceInfo.queueCreateInfoCount = 1;
+    deviceInfo.pQueueCreateInfos = &queueInfo;
+    TEXMAP_VK(vkCreateDevice(ctx->physical_, &deviceInfo, nullptr, &ctx->device_));
+    vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    poolInfo.queueFamilyIndex = ctx->queueFamily_;
+    TEXMAP_VK(vkCreateCommandPool(ctx->device_, &poolInfo, nullptr, &ctx->commandPool_));
+    return ctx;
+}
+
+Context::~Context() {
+    if (device_) {
+        vkDeviceWaitIdle(device_);
+        if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
+        vkDestroyDevice(device_, nullptr);
+    }
+    if (messenger_) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy) destroy(instance_, messenger_, nullptr);
+    }
+    if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+Result<uint32_t> Context::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+        if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required)
+            return i;
+    return makeError("no Vulkan memory type with the required properties (flags " +
+                     std::to_string(required) + ") on " + info_.name);
+}
+
+Result<VkCommandBuffer> Context::beginCommands() {
+    VkCommandBufferAllocateInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    info.commandPool = commandPool_;
+    info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    info.commandBufferCount = 1;
+    VkCommandBuffer commands = VK_NULL_HANDLE;
+    TEXMAP_VK(vkAllocateCommandBuffers(device_, &info, &commands));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    TEXMAP_VK(vkBeginCommandBuffer(commands, &begin));
+    return commands;
+}
+
+Status Context::submitAndWait(VkCommandBuffer commands) {
+    struct Free {
+        VkDevice device;
+        VkCommandPool pool;
+        VkCommandBuffer commands;
+        ~Free() { vkFreeCommandBuffers(device, pool, 1, &commands); }
+    } freeOnExit{device_, commandPool_, commands};
+    TEXMAP_VK(vkEndCommandBuffer(commands));
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence rawFence = VK_NULL_HANDLE;
+    TEXMAP_VK(vkCreateFence(device_, &fenceInfo, nullptr, &rawFence));
+    UniqueFence fence(device_, rawFence);
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &commands;
+    TEXMAP_VK(vkQueueSubmit(queue_, 1, &submit, fence));
+    TEXMAP_VK(vkWaitForFences(device_, 1, &rawFence, VK_TRUE, UINT64_MAX));
+    return Ok{};
+}
+
+Result<std::vector<PhysicalDeviceInfo>> listPhysicalDevices() {
+    bool unused = false;
+    TEXMAP_TRY_ASSIGN(VkInstance instance, createInstance(false, &unused));
+    auto devices = enumerate(instance);
+    std::vector<PhysicalDeviceInfo> out;
+    if (devices)
+        for (uint32_t i = 0; i < devices->size(); ++i) out.push_back(describe((*devices)[i], i));
+    vkDestroyInstance(instance, nullptr);
+    if (!devices) return devices.error();
+    return out;
+}
+
+}  // namespace texmap

@@ -1,0 +1,34 @@
+#include "vk_check.h"
+
+namespace texmap {
+
+const char* vkResultName(VkResult result) {
+    switch (result) {
+#define TEXMAP_CASE(name) \
+    case name:            \
+        return #name;
+        TEXMAP_CASE(VK_SUCCESS)
+        TEXMAP_CASE(VK_NOT_READY)
+        TEXMAP_CASE(VK_TIMEOUT)
+        TEXMAP_CASE(VK_INCOMPLETE)
+        TEXMAP_CASE(VK_ERROR_OUT_OF_HOST_MEMORY)
+        TEXMAP_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
+        TEXMAP_CASE(VK_ERROR_INITIALIZATION_FAILED)
+        TEXMAP_CASE(VK_ERROR_DEVICE_LOST)
+        TEXMAP_CASE(VK_ERROR_MEMORY_MAP_FAILED)
+        TEXMAP_CASE(VK_ERROR_LAYER_NOT_PRESENT)
+        TEXMAP_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
+        TEXMAP_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
+        TEXMAP_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
+        TEXMAP_CASE(VK_ERROR_TOO_MANY_OBJECTS)
+        TEXMAP_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
+        TEXMAP_CASE(VK_ERROR_FRAGMENTED_POOL)
+        TEXMAP_CASE(VK_ERROR_OUT_OF_POOL_MEMORY)
+        TEXMAP_CASE(VK_ERROR_UNKNOWN)
+#undef TEXMAP_CASE
+        default:
+            return "VkResult (unlisted)";
+    }
+}
+
+}  // namespace texmap

@@ -1,0 +1,261 @@
+#include "reference.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <thread>
+
+#include "materials.h"
+
+namespace texmap::reference {
+
+namespace {
+
+bool isFinite(const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+Status checkMesh(const Mesh& mesh, const std::string& where) {
+    if (mesh.indices.size() % 3 != 0)
+        return makeError(where + ": index count is not a multiple of 3");
+    if (mesh.normals.size() != mesh.positions.size())
+        return makeError(where + ": needs one normal per position");
+    if (mesh.groups.size() != mesh.triangleCount())
+        return makeError(where + ": needs one group per triangle");
+    for (uint32_t index : mesh.indices)
+        if (index >= mesh.positions.size())
+            return makeError(where + ": index " + std::to_string(index) + " out of range");
+    return Ok{};
+}
+
+}  // namespace
+
+glm::dvec2 latLongCoordinates(const glm::dvec3& direction) {
+    const glm::dvec3 d = glm::normalize(direction);
+    return {0.5 + std::atan2(d.x, -d.z) / (2.0 * std::numbers::pi),
+            std::acos(std::clamp(d.y, -1.0, 1.0)) / std::numbers::pi};
+}
+
+glm::dvec3 sampleLatLong(const Frame& image, double u, double v) {
+    const int w = image.width, h = image.height;
+    const double x = u * w - 0.5, y = v * h - 0.5;
+    const double fx = std::floor(x), fy = std::floor(y);
+    const double ax = x - fx, ay = y - fy;
+    const int64_t i0 = int64_t(fx), j0 = int64_t(fy);
+    auto wrap = [w](int64_t i) { return int(((i % w) + w) % w); };
+    auto clampRow = [h](int64_t j) { return int(std::clamp<int64_t>(j, 0, h - 1)); };
+    const int xs[2] = {wrap(i0), wrap(i0 + 1)};
+    const int ys[2] = {clampRow(j0), clampRow(j0 + 1)};
+    auto texel = [&](int i, int j) { return glm::dvec3(glm::vec3(image.at(xs[i], ys[j]))); };
+    const glm::dvec3 top = (1.0 - ax) * texel(0, 0) + ax * texel(1, 0);
+    const glm::dvec3 bottom = (1.0 - ax) * texel(0, 1) + ax * texel(1, 1);
+    return (1.0 - ay) * top + ay * bottom;
+}
+
+uint32_t hitRegion(uint32_t object, uint32_t group, uint32_t materialRegion) {
+    constexpr uint64_t kHitIds = (uint64_t(1) << 24) - 2;  // 1 .. 2^24 - 2; 2^24 - 1 is mixed
+    return 1 + uint32_t(hashValues({object, group, materialRegion}) % kHitIds);
+}
+
+Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment) {
+    Tracer tracer;
+    const Camera& c = scene.camera;
+    tracer.camera_ = c;
+    const glm::dvec3 towards = c.target - c.position;
+    const glm::dvec3 side = glm::cross(towards, c.up);
+    if (!isFinite(c.position) || !isFinite(towards) || glm::length(towards) == 0.0 ||
+        glm::length(side) == 0.0 || !isFinite(side))
+        return makeError("camera: position, target and up do not define a view");
+    if (!(c.fovYDegrees > 0.0 && c.fovYDegrees < 180.0))
+        return makeError("camera: vertical field of view must be in (0, 180) degrees");
+    if (!(c.nearPlane >= 0.0 && c.farPlane >= c.nearPlane))
+        return makeError("camera: need 0 <= near <= far");
+    // f = normalize(target - position), r = normalize(cross(f, up)), u = cross(r, f).
+    tracer.forward_ = glm::normalize(towards);
+    tracer.right_ = glm::normalize(glm::cross(tracer.forward_, c.up));
+    tracer.up_ = glm::cross(tracer.right_, tracer.forward_);
+    tracer.tanHalfFovY_ = std::tan(glm::radians(c.fovYDegrees) / 2.0);
+
+    tracer.materials_ = scene.materials;
+    tracer.lights_ = scene.lights;
+    tracer.ambient_ = scene.ambient;
+    tracer.environment_ = scene.environment;
+    if (!scene.environment.image.empty()) {
+        if (!environment)
+            return makeError("environment image \"" + scene.environment.image +
+                             "\" is set but no image was given to the reference renderer");
+        if (environment->width <= 0 || environment->height <= 0 ||
+            environment->rgba.size() != size_t(environment->width) * environment->height)
+            return makeError("environment image \"" + scene.environment.image + "\" is empty");
+        tracer.environmentImage_ = environment;
+    }
+
+    if (scene.objects.size() >= std::numeric_limits<uint32_t>::max())
+        return makeError("too many objects");
+    std::vector<bool> checked(scene.materials.size(), false);
+    std::vector<BvhTriangle> triangles;
+    for (size_t o = 0; o < scene.objects.size(); ++o) {
+        const SceneObject& object = scene.objects[o];
+        const std::string where = "object " + std::to_string(o) + " (\"" + object.name + "\")";
+        if (!object.mesh) return makeError(where + ": has no mesh");
+        TEXMAP_TRY(checkMesh(*object.mesh, where));
+        if (object.material >= scene.materials.size())
+            return makeError(where + ": material index " + std::to_string(object.material) +
+                             " out of range");
+        if (!checked[object.material]) {
+            TEXMAP_TRY(checkMaterial(scene.materials[object.material]));
+            checked[object.material] = true;
+        }
+        const glm::dmat3 linear(object.model);
+        const double det = glm::determinant(linear);
+        if (!(det != 0.0) || !std::isfinite(det))
+            return makeError(where + ": model matrix is not invertible");
+
+        Object prepared;
+        prepared.mesh = object.mesh;
+        prepared.model = object.model;
+        prepared.normalMatrix = glm::transpose(glm::inverse(linear));
+        prepared.material = object.material;
+        tracer.objects_.push_back(prepared);
+
+        const Mesh& mesh = *object.mesh;
+        std::vector<glm::dvec3> world(mesh.positions.size());
+        for (size_t i = 0; i < world.size(); ++i)
+            world[i] = glm::dvec3(object.model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+            BvhTriangle tri;
+            tri.v0 = world[mesh.indices[3 * t]];
+            tri.v1 = world[mesh.indices[3 * t + 1]];
+            tri.v2 = world[mesh.indices[3 * t + 2]];
+            tri.object = uint32_t(o);
+            tri.triangle = uint32_t(t);
+            triangles.push_back(tri);
+        }
+    }
+    tracer.bvh_ = std::make_shared<const Bvh>(std::move(triangles));
+    return tracer;
+}
+
+glm::dvec3 Tracer::rayDirection(double px, double py, int width, int height) const {
+    const double aspect = double(width) / double(height);
+    const double ndcX = 2.0 * px / width - 1.0;
+    const double ndcY = 1.0 - 2.0 * py / height;
+    return forward_ + (ndcX * tanHalfFovY_ * aspect) * right_ + (ndcY * tanHalfFovY_) * up_;
+}
+
+Sample Tracer::trace(double px, double py, int width, int height) const {
+    return traceDirection(rayDirection(px, py, width, height));
+}
+
+glm::dvec3 Tracer::background(const glm::dvec3& direction) const {
+    if (!environmentImage_) return environment_.color;
+    const glm::dvec2 uv = latLongCoordinates(direction);
+    return environment_.intensity * sampleLatLong(*environmentImage_, uv.x, uv.y);
+}
+
+Sample Tracer::traceDirection(const glm::dvec3& direction) const {
+    Sample sample;
+    const std::optional<RayHit> hit =
+        bvh_->intersect(camera_.position, direction, camera_.nearPlane, camera_.farPlane);
+    if (!hit) {
+        sample.color = background(direction);
+        return sample;
+    }
+    const Object& object = objects_[hit->object];
+    const Mesh& mesh = *object.mesh;
+    const MaterialDesc& material = materials_[object.material];
+    const uint32_t* index = &mesh.indices[3 * size_t(hit->triangle)];
+    const glm::dvec3 b = hit->barycentric;
+
+    sample.hit = true;
+    sample.depth = hit->t;
+    sample.object = hit->object;
+    sample.triangle = hit->triangle;
+    sample.objectPoint = b.x * glm::dvec3(mesh.positions[index[0]]) +
+                         b.y * glm::dvec3(mesh.positions[index[1]]) +
+                         b.z * glm::dvec3(mesh.positions[index[2]]);
+    sample.worldPoint = glm::dvec3(object.model * glm::dvec4(sample.objectPoint, 1.0));
+    // Interpolate, transform by the normal matrix, then normalise once. (A zero interpolated
+    // normal would leave only the ambient term.)
+    const glm::dvec3 n = object.normalMatrix * (b.x * glm::dvec3(mesh.normals[index[0]]) +
+                                                b.y * glm::dvec3(mesh.normals[index[1]]) +
+                                                b.z * glm::dvec3(mesh.normals[index[2]]));
+    const double length = glm::length(n);
+    sample.normal = length > 0.0 ? n / length : glm::dvec3(0.0);
+
+    sample.albedo = materialAlbedo(material, sample.objectPoint);
+    // Lambert without shadows: albedo * (ambient + sum max(0, n.L) E).
+    glm::dvec3 irradiance = ambient_;
+    for (const Light& light : lights_) {
+        glm::dvec3 l, e;
+        if (light.kind == LightKind::Directional) {
+            l = -light.vector;
+            e = light.radiance;
+        } else {
+            const glm::dvec3 toLight = light.vector - sample.worldPoint;
+            const double distance2 = glm::dot(toLight, toLight);
+            if (distance2 == 0.0) continue;  // the light sits on the surface: no defined L
+            l = toLight / std::sqrt(distance2);
+            e = light.radiance / distance2;
+        }
+        irradiance += std::max(0.0, glm::dot(sample.normal, l)) * e;
+    }
+    sample.color = sample.albedo * irradiance;
+    sample.region = hitRegion(hit->object, mesh.groups[hit->triangle],
+                              materialRegion(material, sample.objectPoint));
+    return sample;
+}
+
+Result<Frame> render(const Scene& scene, const Options& options) {
+    if (options.width <= 0 || options.height <= 0)
+        return makeError("reference: image size must be positive, got " +
+                         std::to_string(options.width) + "x" + std::to_string(options.height));
+    if (options.samplesPerAxis < 1 || options.samplesPerAxis > 64)
+        return makeError("reference: samplesPerAxis must be in [1, 64]");
+    if (options.threads < 0) return makeError("reference: threads must be >= 0");
+    TEXMAP_TRY_ASSIGN(const Tracer tracer, Tracer::create(scene, options.environment));
+
+    const int width = options.width, height = options.height, k = options.samplesPerAxis;
+    Frame frame(width, height);
+    frame.region.assign(size_t(width) * height, kBackgroundRegion);
+
+    // Each pixel depends only on its own samples, summed in a fixed order, so the split of rows
+    // across threads cannot change any bit of the result.
+    auto renderRow = [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            glm::dvec3 sum(0.0);
+            uint32_t region = kBackgroundRegion;
+            for (int j = 0; j < k; ++j) {
+                for (int i = 0; i < k; ++i) {
+                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
+                    const Sample s = tracer.trace(px, py, width, height);
+                    sum += s.color;
+                    if (i == 0 && j == 0)
+                        region = s.region;
+                    else if (s.region != region)
+                        region = kMixedRegion;
+                }
+            }
+            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), 1.0f);
+            frame.region[size_t(y) * width + x] = region;
+        }
+    };
+
+    int threads = options.threads > 0 ? options.threads
+                                      : int(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::min(threads, height);
+    std::atomic<int> nextRow{0};
+    auto worker = [&] {
+        for (int y = nextRow++; y < height; y = nextRow++) renderRow(y);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    return frame;
+}
+
+}  // namespace texmap::reference

@@ -1,0 +1,19 @@
+#version 460
+// Background pass: the latitude-longitude environment image seen along each camera ray,
+//   u = 1/2 + atan2(d.x, -d.z) / (2 pi),  v = acos(d.y / |d|) / pi,
+// sampled at level 0 (the image has one level, so the u seam cannot pick a coarse mip).
+#include "common/bindings.glsl"
+#include "common/surface_point.glsl"
+
+layout(set = 0, binding = kBindingEnvironment) uniform sampler2D environmentImage;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    vec2 ndc = vec2(2.0 * gl_FragCoord.x / frame.viewport.x - 1.0,
+                    1.0 - 2.0 * gl_FragCoord.y / frame.viewport.y);
+    vec3 d = normalize(frame.cameraForward.xyz + ndc.x * frame.cameraRight.xyz +
+                       ndc.y * frame.cameraUp.xyz);
+    vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), acos(clamp(d.y, -1.0, 1.0)) / kPi);
+    outColor = vec4(frame.environment.x * textureLod(environmentImage, uv, 0.0).rgb, 1.0);
+}

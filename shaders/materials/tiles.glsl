@@ -1,0 +1,10 @@
+// Solid tiles, a 3D checker (formula and parameters: engine/core/materials/tiles.cpp):
+//   colorA = color0, colorB = color1, scalars.x = cell size;
+//   (floor(x/size) + floor(y/size) + floor(z/size)) even -> color0, odd -> color1.
+// GLSL's mod(a, 2) = a - 2 floor(a / 2) lies in [0, 2) for negative sums too.
+
+vec3 materialAlbedo(MaterialParams m, SurfacePoint s) {
+    vec3 cell = floor(s.objectPosition / m.scalars.x);
+    float parity = mod(cell.x + cell.y + cell.z, 2.0);
+    return parity < 0.5 ? m.colorA.rgb : m.colorB.rgb;
+}

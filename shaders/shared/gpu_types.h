@@ -1,0 +1,79 @@
+// GPU-visible structs, written once and included by both C++ (engine/gpu) and GLSL (shaders/).
+// Only vec4, uvec4 and mat4 members are used, so std140 and std430 give the same layout and the
+// C++ side needs no padding rules; engine/gpu/gpu_types.cpp static_asserts the sizes.
+#ifndef TEXMAP_GPU_TYPES_H
+#define TEXMAP_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace texmap::gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#define TEXMAP_CONST static constexpr uint32_t
+#else
+#define TEXMAP_CONST const uint
+#endif
+
+TEXMAP_CONST kMaxLights = 8u;
+
+// Specialization constant 0 of the surface shader for stripes (materials/stripes.glsl).
+TEXMAP_CONST kStripesSmooth = 0u;
+TEXMAP_CONST kStripesHard = 1u;
+
+TEXMAP_CONST kLightDirectional = 0u;
+TEXMAP_CONST kLightPoint = 1u;
+
+// Descriptor bindings of set 0.
+TEXMAP_CONST kBindingFrame = 0u;        // uniform FrameUniforms
+TEXMAP_CONST kBindingMaterials = 1u;    // storage buffer MaterialParams[]
+TEXMAP_CONST kBindingEnvironment = 2u;  // sampler2D, latitude-longitude environment
+
+// One light. Directional: `vector` is the direction the light travels (towards the scene).
+// Point: `vector` is the world position. `radiance.rgb` is colour times intensity.
+struct Light {
+    vec4 vector;    // xyz, w = kind (kLightDirectional or kLightPoint)
+    vec4 radiance;  // rgb, w unused
+};
+
+struct FrameUniforms {
+    mat4 viewProjection;
+    vec4 cameraPosition;  // xyz world position
+    // Camera rays (as the CPU reference): for pixel-space (px, py) in a W x H image,
+    // d = forward + (2 px / W - 1) right + (1 - 2 py / H) up, with right and up already scaled by
+    // tan(fovY / 2) * aspect and tan(fovY / 2).
+    vec4 cameraForward;
+    vec4 cameraRight;
+    vec4 cameraUp;
+    vec4 viewport;     // xy = render target size in pixels
+    vec4 ambient;      // rgb ambient irradiance, added to every light
+    vec4 background;   // rgb linear background colour (when there is no environment image)
+    vec4 environment;  // x = intensity of the environment image
+    uvec4 counts;      // x = number of lights
+    Light lights[kMaxLights];
+};
+
+// Material parameters. Each material kind documents its use of the slots in its GLSL file
+// (shaders/materials/<kind>.glsl) and packs them in engine/core/materials/<kind>.cpp.
+struct MaterialParams {
+    vec4 colorA;  // linear RGB
+    vec4 colorB;  // linear RGB
+    vec4 vectorA;
+    vec4 scalars;
+    uvec4 integers;
+};
+
+// Per draw, as push constants.
+// Per draw, as push constants: 128 bytes, the minimum maxPushConstantsSize every device has.
+struct ObjectConstants {
+    mat4 model;             // object to world
+    vec4 normalColumns[3];  // columns of the inverse transpose of the model's 3x3 part
+    uvec4 indices;          // x = material index into the MaterialParams array
+};
+
+#ifdef __cplusplus
+}  // namespace texmap::gpu
+#endif
+#undef TEXMAP_CONST
+#endif

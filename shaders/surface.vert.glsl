@@ -1,0 +1,25 @@
+#version 460
+// Surface pass, vertex stage: object-space position for solid textures, world normal and
+// position for lighting.
+#include "common/bindings.glsl"
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+
+layout(location = 0) out vec3 outObjectPosition;
+layout(location = 1) out vec3 outWorldNormal;
+layout(location = 2) out vec2 outUv;
+layout(location = 3) out vec3 outWorldPosition;
+
+void main() {
+    vec4 world = object.model * vec4(inPosition, 1.0);
+    mat3 normalMatrix = mat3(object.normalColumns[0].xyz, object.normalColumns[1].xyz,
+                             object.normalColumns[2].xyz);
+    outObjectPosition = inPosition;
+    // Not normalised here: interpolated, then normalised once per fragment (as the reference).
+    outWorldNormal = normalMatrix * inNormal;
+    outUv = inUv;
+    outWorldPosition = world.xyz;
+    gl_Position = frame.viewProjection * world;
+}

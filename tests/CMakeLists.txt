@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests that need no Vulkan: core and reference.
+file(GLOB TEXMAP_CPU_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/core/*_test.cpp
+     ${PROJECT_SOURCE_DIR}/engine/reference/*_test.cpp)
+add_executable(texmap_cpu_tests ${TEXMAP_CPU_TESTS})
+target_link_libraries(texmap_cpu_tests PRIVATE texmap_reference OpenImageIO::OpenImageIO GTest::gtest_main texmap_warnings)
+target_compile_definitions(texmap_cpu_tests PRIVATE TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(texmap_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+
+# GPU tests (lavapipe by default) and command-line tests. Every one runs with the validation layer
+# when it is installed, and fails on any message from it.
+file(GLOB TEXMAP_GPU_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/gpu/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(texmap_gpu_tests ${TEXMAP_GPU_TESTS})
+target_include_directories(texmap_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texmap_gpu_tests PRIVATE texmap_engine texmap_reference OpenImageIO::OpenImageIO
+                      GTest::gtest_main texmap_warnings)
+target_compile_definitions(texmap_gpu_tests PRIVATE TEXMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           TEXMAP_BINARY_DIR="${PROJECT_BINARY_DIR}" TEXMAP_EXECUTABLE="$<TARGET_FILE:texmap>")
+add_dependencies(texmap_gpu_tests texmap)
+# Keep the tests' SPIR-V cache inside the build tree.
+gtest_discover_tests(texmap_gpu_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS gpu ENVIRONMENT "TEXMAP_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache")

@@ -1,0 +1,210 @@
+// The texmap command line, end to end: good runs write their file; bad input gives one clear
+// message naming the file (and line or key), a non-zero exit, and no output file.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+};
+
+CommandResult texmap(const std::string& args, const std::string& env = "") {
+    const std::string command = env + " '" TEXMAP_EXECUTABLE "' " + args + " 2>&1";
+    CommandResult run;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return run;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
+    int status = pclose(pipe);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+class Cli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        std::random_device rd;
+        dir_ = fs::temp_directory_path() / ("texmap-cli-" + std::to_string(rd()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string write(const std::string& name, const std::string& text) {
+        const fs::path p = dir_ / name;
+        fs::create_directories(p.parent_path());
+        std::ofstream(p) << text;
+        return p.string();
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    // Asserts the failure mode every bad input must have.
+    void expectCleanFailure(const CommandResult& run, const std::string& out,
+                            std::initializer_list<std::string> mentions) {
+        EXPECT_NE(run.exitCode, 0) << run.output;
+        EXPECT_NE(run.exitCode, -1) << "crashed or was killed:\n" << run.output;
+        for (const std::string& m : mentions)
+            EXPECT_NE(run.output.find(m), std::string::npos) << "expected \"" << m << "\" in:\n"
+                                                             << run.output;
+        EXPECT_FALSE(fs::exists(out)) << "partial output left: " << out;
+        for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+            EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+    }
+    fs::path dir_;
+};
+
+const std::string kGoodScene = R"({
+  "camera": {"position": [0, 0, 4]},
+  "objects": [{"mesh": "sphere", "material": {"kind": "stripes", "width": 0.3, "colors": [[1,1,1],[0.2,0.2,0.2]]}}],
+  "lights": [{"type": "directional", "direction": [0, 0, -1]}]
+})";
+
+TEST_F(Cli, RenderWritesThePngAndReportsTimes) {
+    const std::string scene = write("good.json", kGoodScene), out = path("good.png");
+    CommandResult run = texmap("render '" + scene + "' --size 64x48 --out '" + out + "'");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_NE(run.output.find("gpu "), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("wall "), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("wrote " + out), std::string::npos) << run.output;
+}
+
+TEST_F(Cli, ReferenceAndCompareAgreeWithTheRender) {
+    const std::string scene = write("good.json", kGoodScene);
+    ASSERT_EQ(
+        texmap("render '" + scene + "' --size 64x48 --out '" + path("gpu.exr") + "'").exitCode, 0);
+    CommandResult ref =
+        texmap("reference '" + scene + "' --size 64x48 --out '" + path("ref.exr") + "'");
+    ASSERT_EQ(ref.exitCode, 0) << ref.output;
+    CommandResult same = texmap("compare '" + path("gpu.exr") + "' '" + path("ref.exr") +
+                                "' --diff '" + path("diff.png") + "'");
+    EXPECT_EQ(same.exitCode, 0) << same.output;
+    EXPECT_NE(same.output.find("RMSE"), std::string::npos);
+    EXPECT_NE(same.output.find("PSNR"), std::string::npos);
+    EXPECT_TRUE(fs::exists(path("diff.png")));
+    // A different scene must fail the comparison (the comparison can fail).
+    ASSERT_EQ(
+        texmap("render '" + scene + "' --size 64x48 --set objects.0.material.width=0.5 --out '" +
+               path("other.exr") + "'")
+            .exitCode,
+        0);
+    CommandResult differs = texmap("compare '" + path("other.exr") + "' '" + path("ref.exr") +
+                                   "' --diff '" + path("diff2.png") + "'");
+    EXPECT_EQ(differs.exitCode, 1) << differs.output;
+}
+
+TEST_F(Cli, MissingSceneFile) {
+    const std::string out = path("x.png");
+    CommandResult run = texmap("render '" + path("absent.json") + "' --out '" + out + "'");
+    expectCleanFailure(run, out, {path("absent.json"), "no such file"});
+}
+
+TEST_F(Cli, MalformedJsonNamesTheLine) {
+    const std::string scene =
+        write("bad.json", "{\n  \"camera\": {\"position\": [0, 0, 4]},\n  \"objects\": [,]\n}\n");
+    const std::string out = path("x.png");
+    CommandResult run = texmap("render '" + scene + "' --out '" + out + "'");
+    expectCleanFailure(run, out, {scene + ":3:", "invalid JSON"});
+}
+
+TEST_F(Cli, UnknownMaterialKindNamesTheKey) {
+    const std::string scene = write("kind.json", R"({"camera": {"position": [0, 0, 4]},
+      "objects": [{"mesh": "cube", "material": {"kind": "plaid"}}]})");
+    const std::string out = path("x.png");
+    CommandResult run = texmap("render '" + scene + "' --out '" + out + "'");
+    expectCleanFailure(
+        run, out,
+        {scene, "objects[0].material.kind", "unknown material kind \"plaid\"", "stripes"});
+}
+
+TEST_F(Cli, MisspelledKeyIsRejected) {
+    const std::string scene = write("typo.json", R"({"camera": {"position": [0, 0, 4]},
+      "objects": [{"mesh": "cube", "material": {"kind": "stripes", "widht": 1, "width": 1, "colors": [[0,0,0],[1,1,1]]}}]})");
+    const std::string out = path("x.png");
+    expectCleanFailure(texmap("render '" + scene + "' --out '" + out + "'"), out,
+                       {"objects[0].material.widht", "unknown key"});
+}
+
+TEST_F(Cli, MissingImageNamesTheFileAndKey) {
+    const std::string scene =
+        write("env.json", R"({"camera": {"position": [0, 0, 4]}, "objects": [],
+      "environment": {"image": "no-such-panorama.exr"}})");
+    const std::string out = path("x.png");
+    expectCleanFailure(texmap("render '" + scene + "' --out '" + out + "'"), out,
+                       {"environment.image", "no-such-panorama.exr", "not found"});
+}
+
+TEST_F(Cli, ImageOverTheDeviceLimitNamesTheLimit) {
+    // lavapipe's maxImageDimension2D is 16384; 32768 x 1 is over it on every device we know of.
+    const std::string image = path("wide.png");
+    {
+        auto out = OIIO::ImageOutput::create(image);
+        ASSERT_TRUE(out);
+        OIIO::ImageSpec spec(32768, 1, 3, OIIO::TypeDesc::UINT8);
+        ASSERT_TRUE(out->open(image, spec));
+        std::vector<unsigned char> row(32768 * 3, 128);
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, row.data()));
+        out->close();
+    }
+    const std::string scene =
+        write("wide.json", R"({"camera": {"position": [0, 0, 4]}, "objects": [],
+      "environment": {"image": "wide.png"}})");
+    const std::string out = path("x.png");
+    expectCleanFailure(texmap("render '" + scene + "' --out '" + out + "'"), out,
+                       {"wide.png", "maxImageDimension2D"});
+}
+
+TEST_F(Cli, ShaderThatDoesNotCompileNamesFileAndLine) {
+    const fs::path shaders = dir_ / "shaders";
+    fs::copy(TEXMAP_SOURCE_DIR "/shaders", shaders, fs::copy_options::recursive);
+    // Line 3 of the copied stripes shader becomes an error.
+    std::ifstream in(shaders / "materials/stripes.glsl");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    size_t secondNewline = text.find('\n', text.find('\n') + 1);
+    text.insert(secondNewline + 1, "this is not glsl;\n");
+    std::ofstream(shaders / "materials/stripes.glsl") << text;
+    const std::string scene = write("good.json", kGoodScene), out = path("x.png");
+    CommandResult run = texmap("render '" + scene + "' --shaders '" + shaders.string() +
+                               "' --cache '" + path("cache") + "' --out '" + out + "'");
+    expectCleanFailure(run, out,
+                       {(shaders / "materials/stripes.glsl").string() + ":3:", "does not compile"});
+}
+
+TEST_F(Cli, NoVulkanDriverNamesThePackage) {
+    const std::string scene = write("good.json", kGoodScene), out = path("x.png");
+    CommandResult run =
+        texmap("render '" + scene + "' --out '" + out + "'",
+               "VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json");
+    expectCleanFailure(run, out, {"no Vulkan device", "mesa-vulkan-drivers"});
+}
+
+TEST_F(Cli, ExplainSaysWhatWasBuiltAndLeftOut) {
+    const std::string scene = write("good.json", kGoodScene);
+    CommandResult run = texmap("explain '" + scene + "'");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("built:"), std::string::npos);
+    EXPECT_NE(run.output.find("surface/stripes"), std::string::npos);
+    EXPECT_NE(run.output.find("left out:"), std::string::npos);
+    EXPECT_NE(run.output.find("cube map"), std::string::npos);
+    EXPECT_NE(run.output.find("tessellation pipeline"), std::string::npos);
+}
+
+TEST_F(Cli, BadArgumentsAreUsageErrors) {
+    EXPECT_EQ(texmap("render").exitCode, 2);
+    EXPECT_EQ(texmap("render x.json --spp 3").exitCode, 2);
+    EXPECT_EQ(texmap("render x.json --size 10").exitCode, 2);
+    EXPECT_EQ(texmap("frobnicate").exitCode, 2);
+}
+
+}  // namespace

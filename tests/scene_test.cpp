@@ -1,0 +1,87 @@
+// Every example scene rendered on the GPU (validation on) and by the CPU reference, compared with
+// the stated tolerance (README, "Tolerances"). On failure the actual, expected and diff images are
+// written to build/test-output/scene/<name>/ and the message says where.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/compare.h"
+#include "core/scene.h"
+#include "core/texture_frame.h"
+#include "gpu/renderer.h"
+#include "gpu_fixture.h"
+#include "reference/reference.h"
+
+namespace texmap {
+namespace {
+
+struct SceneCase {
+    const char* file;
+    int width, height, samplesPerAxis;
+};
+
+class SceneMatchesReference : public test::GpuTest,
+                              public ::testing::WithParamInterface<SceneCase> {};
+
+TEST_P(SceneMatchesReference, WithinTolerance) {
+    const SceneCase& c = GetParam();
+    const std::string path = std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/" + c.file;
+    auto scene = loadScene(path);
+    ASSERT_TRUE(scene) << scene.error().message;
+
+    auto renderer = Renderer::create(ctx(), compiler(), *scene);
+    ASSERT_TRUE(renderer) << renderer.error().message;
+    auto actual = (*renderer)->render({c.width, c.height, c.samplesPerAxis});
+    ASSERT_TRUE(actual) << actual.error().message;
+
+    Frame environment;
+    reference::Options options;
+    options.width = c.width;
+    options.height = c.height;
+    options.samplesPerAxis = c.samplesPerAxis;
+    if (!scene->environment.image.empty()) {
+        auto image = loadTextureImage(scene->environment.image, ColorRole::Color);
+        ASSERT_TRUE(image) << image.error().message;
+        environment = textureToLinearFrame(*image);
+        options.environment = &environment;
+    }
+    auto expected = reference::render(*scene, options);
+    ASSERT_TRUE(expected) << expected.error().message;
+
+    CompareOptions compare;  // 2/255 on the sRGB-encoded value; either side at discontinuities
+    Frame diff;
+    auto stats = compareFrames(*actual, *expected, compare, &diff);
+    ASSERT_TRUE(stats) << stats.error().message;
+    std::printf("%s %dx%d k=%d\n%s\n", c.file, c.width, c.height, c.samplesPerAxis,
+                formatStats(*stats, compare).c_str());
+    if (stats->failing > 0) {
+        const std::string name = std::filesystem::path(c.file).stem().string() + "_" +
+                                 std::to_string(c.width) + "x" + std::to_string(c.height) + "_k" +
+                                 std::to_string(c.samplesPerAxis);
+        auto dir =
+            writeComparisonImages(test::testOutputDir("scene/" + name), *actual, *expected, diff);
+        ADD_FAILURE() << stats->failing << " pixels outside tolerance; images in "
+                      << (dir ? *dir : "(could not write: " + dir.error().message + ")");
+    }
+    // A frame that came out empty would match an empty reference: make sure something was drawn.
+    EXPECT_LT(stats->discontinuityPixels, size_t(c.width) * c.height / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleScenes, SceneMatchesReference,
+                         ::testing::Values(SceneCase{"default.json", 320, 180, 1},
+                                           SceneCase{"stripes_hard.json", 320, 180, 1},
+                                           SceneCase{"stripes_smooth.json", 320, 180, 1},
+                                           SceneCase{"tiles.json", 320, 180, 1},
+                                           SceneCase{"stripes_hard.json", 160, 90, 2},
+                                           SceneCase{"default.json", 640, 360, 1}),
+                         [](const auto& info) {
+                             std::string name =
+                                 std::filesystem::path(info.param.file).stem().string() + "_" +
+                                 std::to_string(info.param.width) + "x" +
+                                 std::to_string(info.param.height) + "_k" +
+                                 std::to_string(info.param.samplesPerAxis);
+                             return name;
+                         });
+
+}  // namespace
+}  // namespace texmap

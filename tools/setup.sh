@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages texmap needs (only the missing ones; silent when all are there),
+# then configures (Release) and builds in build/. Sourced by tools/render.sh and tools/test.sh.
+set -euo pipefail
+
+TEXMAP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+TEXMAP_BUILD="${TEXMAP_BUILD:-$TEXMAP_ROOT/build}"
+
+# Reasons for the packages beyond the fixed list are in README.md, "Dependencies".
+TEXMAP_PACKAGES=(
+  cmake g++ make
+  mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers
+  glslang-dev glslang-tools spirv-tools
+  libglm-dev libglfw3-dev libopenimageio-dev openimageio-tools libtinygltf-dev
+  nlohmann-json3-dev libgtest-dev xvfb
+)
+
+texmap_install_packages() {
+  local missing=() p
+  for p in "${TEXMAP_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  ((${#missing[@]} == 0)) && return 0
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "texmap: installing Debian packages: ${missing[*]}"
+  # A new machine has no package lists yet: update once before the first install.
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+texmap_build() {
+  local log="$TEXMAP_BUILD/build.log"
+  mkdir -p "$TEXMAP_BUILD"
+  if [ ! -f "$TEXMAP_BUILD/CMakeCache.txt" ]; then
+    echo "texmap: configuring $TEXMAP_BUILD (Release)"
+    cmake -S "$TEXMAP_ROOT" -B "$TEXMAP_BUILD" -DCMAKE_BUILD_TYPE=Release >"$log" 2>&1 || { cat "$log"; return 1; }
+  fi
+  cmake --build "$TEXMAP_BUILD" -j"$(nproc)" >"$log" 2>&1 || { cat "$log"; echo "texmap: build failed (log: $log)"; return 1; }
+}
+
+texmap_install_packages
+texmap_build
