@@ -11,9 +11,9 @@ layout(constant_id = 0) const uint MATERIAL_VARIANT = 0u;
 #include <texmap/material.glsl>
 
 layout(location = 0) in vec3 inObjectPosition;
-layout(location = 1) in vec3 inWorldNormal;
+layout(location = 1) in vec3 inViewNormal;
 layout(location = 2) in vec2 inUv;
-layout(location = 3) in vec3 inWorldPosition;
+layout(location = 3) in vec3 inViewPosition;
 
 layout(location = 0) out vec4 outColor;
 
@@ -26,5 +26,5 @@ void main() {
     s.dUVdx = dFdx(inUv);
     s.dUVdy = dFdy(inUv);
     vec3 albedo = materialAlbedo(materials[object.indices.x], s);
-    outColor = vec4(lambertShade(albedo, normalize(inWorldNormal), inWorldPosition), 1.0);
+    outColor = vec4(lambertShade(albedo, normalize(inViewNormal), inViewPosition), 1.0);
 }

@@ -1,6 +1,6 @@
 #version 460
-// Surface pass, vertex stage: object-space position for solid textures, world normal and
-// position for lighting.
+// Surface pass, vertex stage: object-space position for solid textures, view-space normal and
+// position for lighting (camera-relative: see FrameUniforms).
 #include "common/bindings.glsl"
 
 layout(location = 0) in vec3 inPosition;
@@ -8,18 +8,18 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 
 layout(location = 0) out vec3 outObjectPosition;
-layout(location = 1) out vec3 outWorldNormal;
+layout(location = 1) out vec3 outViewNormal;
 layout(location = 2) out vec2 outUv;
-layout(location = 3) out vec3 outWorldPosition;
+layout(location = 3) out vec3 outViewPosition;
 
 void main() {
-    vec4 world = object.model * vec4(inPosition, 1.0);
+    vec4 view = object.modelView * vec4(inPosition, 1.0);
     mat3 normalMatrix = mat3(object.normalColumns[0].xyz, object.normalColumns[1].xyz,
                              object.normalColumns[2].xyz);
     outObjectPosition = inPosition;
     // Not normalised here: interpolated, then normalised once per fragment (as the reference).
-    outWorldNormal = normalMatrix * inNormal;
+    outViewNormal = normalMatrix * inNormal;
     outUv = inUv;
-    outWorldPosition = world.xyz;
-    gl_Position = frame.viewProjection * world;
+    outViewPosition = view.xyz;
+    gl_Position = frame.projection * view;
 }

@@ -20,6 +20,10 @@ struct SceneCase {
     int width, height, samplesPerAxis;
 };
 
+void PrintTo(const SceneCase& c, std::ostream* os) {
+    *os << c.file << " " << c.width << "x" << c.height << " k=" << c.samplesPerAxis;
+}
+
 class SceneMatchesReference : public test::GpuTest,
                               public ::testing::WithParamInterface<SceneCase> {};
 
@@ -39,6 +43,8 @@ TEST_P(SceneMatchesReference, WithinTolerance) {
     options.width = c.width;
     options.height = c.height;
     options.samplesPerAxis = c.samplesPerAxis;
+    // The rasterizer snaps vertices to 2^-subPixelPrecisionBits of a pixel; allow 4 times that.
+    options.positionTolerance = 4.0 / double(1u << ctx().limits().subPixelPrecisionBits);
     if (!scene->environment.image.empty()) {
         auto image = loadTextureImage(scene->environment.image, ColorRole::Color);
         ASSERT_TRUE(image) << image.error().message;

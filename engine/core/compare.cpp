@@ -65,6 +65,7 @@ Result<CompareStats> compareFrames(const Frame& actual, const Frame& expected,
     const double threshold = options.threshold;
     const bool regions = expected.hasRegions();
     const bool rule = options.acceptDiscontinuities && regions;
+    const bool bounds = expected.hasBounds();
 
     std::vector<Encoded> act(count), exp(count);
     for (size_t i = 0; i < count; ++i) {
@@ -111,7 +112,18 @@ Result<CompareStats> compareFrames(const Frame& actual, const Frame& expected,
             bool accepted = false;
             if (over) {
                 ++stats.overThreshold;
-                if (rule && discontinuity) {
+                if (rule && discontinuity && bounds) {
+                    // The reference's interval of legal values at this pixel (both sides of the
+                    // discontinuity within the rasterizer's position error), widened by the
+                    // threshold; encoding is monotone, so the bounds encode to bounds.
+                    const Encoded lo = encode(expected.lower[i]), hi = encode(expected.upper[i]);
+                    accepted = true;
+                    for (int c = 0; c < 3; ++c) {
+                        const double a = act[i].c[c];
+                        if (std::isnan(a) || a < lo.c[c] - threshold || a > hi.c[c] + threshold)
+                            accepted = false;
+                    }
+                } else if (rule && discontinuity) {
                     for (int ny = y0; ny <= y1 && !accepted; ++ny)
                         for (int nx = x0; nx <= x1; ++nx)
                             if (maxDiff(act[i], exp[size_t(ny) * w + nx]) <= threshold) {

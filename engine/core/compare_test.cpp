@@ -220,3 +220,66 @@ TEST(CompareFrames, WritesComparisonImages) {
 
 }  // namespace
 }  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// With bounds, a discontinuity pixel passes exactly when it lies in [lower, upper] widened by the
+// threshold, and a pixel outside that interval fails even if a neighbour matches it.
+TEST(CompareBounds, AcceptTheIntervalAndNothingElse) {
+    Frame expected(3, 1), actual(3, 1);
+    expected.region = {1, 1, 2};
+    for (int x = 0; x < 3; ++x)
+        expected.at(x, 0) = glm::vec4(x < 2 ? 0.2f : 0.8f, 0.2f, 0.2f, 1.0f);
+    expected.lower = expected.rgba;
+    expected.upper = expected.rgba;
+    expected.upper[1].r = 0.8f;  // pixel 1 may show either side
+    actual = expected;
+    actual.lower.clear();
+    actual.upper.clear();
+    actual.at(1, 0).r = 0.5f;  // inside [0.2, 0.8]: legal
+    CompareOptions options;
+    auto inside = compareFrames(actual, expected, options);
+    ASSERT_TRUE(inside);
+    EXPECT_EQ(inside->failing, 0u);
+    EXPECT_EQ(inside->acceptedAtDiscontinuity, 1u);
+    actual.at(1, 0).r = 0.95f;  // beyond the upper bound
+    auto outside = compareFrames(actual, expected, options);
+    ASSERT_TRUE(outside);
+    EXPECT_EQ(outside->failing, 1u);
+    // Pixel 0 is a discontinuity pixel too (its neighbour has region 2... no: 0's 3x3 holds 1 and
+    // 1 only), so it must match its own value: the right neighbour's colour is not accepted there.
+    actual = expected;
+    actual.lower.clear();
+    actual.upper.clear();
+    actual.at(0, 0).r = 0.8f;
+    auto neighbour = compareFrames(actual, expected, options);
+    ASSERT_TRUE(neighbour);
+    EXPECT_EQ(neighbour->failing, 1u);
+}
+
+TEST(CompareBounds, SurviveTheExrRoundTrip) {
+    Frame f(2, 1);
+    f.rgba = {glm::vec4(0.1f, 0.2f, 0.3f, 1.0f), glm::vec4(0.4f, 0.5f, 0.6f, 1.0f)};
+    f.region = {0, 7};
+    f.lower = {glm::vec4(0.05f, 0.2f, 0.3f, 1.0f), f.rgba[1]};
+    f.upper = {glm::vec4(0.1f, 0.9f, 0.3f, 1.0f), f.rgba[1]};
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "texmap-bounds-test.exr").string();
+    ASSERT_TRUE(writeFrame(path, f));
+    auto back = readFrame(path);
+    ASSERT_TRUE(back) << back.error().message;
+    ASSERT_TRUE(back->hasBounds());
+    ASSERT_TRUE(back->hasRegions());
+    EXPECT_EQ(back->region, f.region);
+    for (int i = 0; i < 2; ++i)
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(back->lower[i][c], f.lower[i][c]);
+            EXPECT_EQ(back->upper[i][c], f.upper[i][c]);
+            EXPECT_EQ(back->rgba[i][c], f.rgba[i][c]);  // bounds files are 32-bit float
+        }
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace texmap

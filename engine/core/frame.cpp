@@ -115,6 +115,23 @@ Status writeFrame(const std::string& path, const Frame& frame) {
             bytes[i * 4 + 3] = toByte(p.a);
         }
         written = writeImage(tmp, spec, OIIO::TypeDesc::UINT8, bytes.data());
+    } else if (frame.hasBounds()) {
+        const int channels = 4 + (frame.hasRegions() ? 1 : 0) + 6;
+        OIIO::ImageSpec spec(frame.width, frame.height, channels, OIIO::TypeDesc::FLOAT);
+        spec.channelnames = {"R", "G", "B", "A"};
+        if (frame.hasRegions()) spec.channelnames.push_back("region");
+        for (const char* n : {"lower.R", "lower.G", "lower.B", "upper.R", "upper.G", "upper.B"})
+            spec.channelnames.push_back(n);
+        spec.alpha_channel = 3;
+        std::vector<float> pixels(count * size_t(channels));
+        for (size_t i = 0; i < count; ++i) {
+            float* o = &pixels[i * size_t(channels)];
+            for (int c = 0; c < 4; ++c) *o++ = frame.rgba[i][c];
+            if (frame.hasRegions()) *o++ = float(frame.region[i]);
+            for (int c = 0; c < 3; ++c) *o++ = frame.lower[i][c];
+            for (int c = 0; c < 3; ++c) *o++ = frame.upper[i][c];
+        }
+        written = writeImage(tmp, spec, OIIO::TypeDesc::FLOAT, pixels.data());
     } else if (!frame.hasRegions()) {
         OIIO::ImageSpec spec(frame.width, frame.height, 4, OIIO::TypeDesc::HALF);
         spec.alpha_channel = 3;
@@ -213,6 +230,23 @@ Result<Frame> readFrame(const std::string& path) {
             // and is treated as "mixed" so that comparison stays conservative around it.
             frame.region[i] =
                 (v >= 0.0f && v <= float(kMixedRegion)) ? uint32_t(std::lround(v)) : kMixedRegion;
+        }
+    }
+    const int lowerR = channelIndex(spec, "lower.R"), upperR = channelIndex(spec, "upper.R");
+    if (lowerR >= 0 && upperR >= 0) {
+        const int lo[3] = {lowerR, channelIndex(spec, "lower.G"), channelIndex(spec, "lower.B")};
+        const int hi[3] = {upperR, channelIndex(spec, "upper.G"), channelIndex(spec, "upper.B")};
+        if (lo[1] < 0 || lo[2] < 0 || hi[1] < 0 || hi[2] < 0)
+            return makeError(path + ": incomplete lower.*/upper.* bound channels");
+        frame.lower.resize(count);
+        frame.upper.resize(count);
+        for (size_t i = 0; i < count; ++i) {
+            const float* px = &data[i * size_t(nch)];
+            for (int c = 0; c < 3; ++c) {
+                frame.lower[i][c] = px[lo[c]];
+                frame.upper[i][c] = px[hi[c]];
+            }
+            frame.lower[i].a = frame.upper[i].a = frame.rgba[i].a;
         }
     }
     return frame;

@@ -20,19 +20,28 @@ struct Frame {
     int height = 0;
     std::vector<glm::vec4> rgba;   // linear, width * height, row-major from the top row
     std::vector<uint32_t> region;  // empty, or width * height region ids (reference frames)
+    // Empty, or per pixel the least and greatest legal value of each channel (reference frames):
+    // at a discontinuity, what the scene shows within the rasterizer's position error of the
+    // sample point, so a comparison can accept either side; elsewhere both equal rgba.
+    std::vector<glm::vec4> lower, upper;
 
     Frame() = default;
     Frame(int w, int h) : width(w), height(h), rgba(size_t(w) * h, glm::vec4(0.0f)) {}
     glm::vec4& at(int x, int y) { return rgba[size_t(y) * width + x]; }
     const glm::vec4& at(int x, int y) const { return rgba[size_t(y) * width + x]; }
     bool hasRegions() const { return region.size() == rgba.size() && !region.empty(); }
+    bool hasBounds() const {
+        return lower.size() == rgba.size() && upper.size() == rgba.size() && !rgba.empty();
+    }
 };
 
 // Writes .png (sRGB-encoded 8-bit, IEC 61966-2-1) or .exr (linear half float; the region ids, if
-// any, as an extra 32-bit float channel "region"). Writes to a temporary file and renames it, so a
+// any, as an extra 32-bit float channel "region"; with bounds, everything as 32-bit float plus
+// channels lower.R, lower.G, lower.B, upper.R, upper.G, upper.B). Writes to a temporary file and renames it, so a
 // failure leaves no partial output.
 Status writeFrame(const std::string& path, const Frame& frame);
-// Reads .png/.jpg (decoded from sRGB to linear) or .exr/.hdr (linear), with "region" if present.
+// Reads .png/.jpg (decoded from sRGB to linear) or .exr/.hdr (linear), with "region" and the
+// bounds channels if present.
 Result<Frame> readFrame(const std::string& path);
 
 // Box-filters a frame rendered at (factor*w) x (factor*h) down to w x h (supersampling).

@@ -371,8 +371,7 @@ struct Renderer::Impl {
         const glm::dvec3 up = glm::cross(right, forward);
 
         gpu::FrameUniforms f{};
-        f.viewProjection = glm::mat4(projection * view);
-        f.cameraPosition = glm::vec4(glm::vec3(cam.position), 1.0f);
+        f.projection = glm::mat4(projection);
         f.cameraForward = glm::vec4(glm::vec3(forward), 0.0f);
         f.cameraRight = glm::vec4(glm::vec3(right * tanHalf * aspect), 0.0f);
         f.cameraUp = glm::vec4(glm::vec3(up * tanHalf), 0.0f);
@@ -385,13 +384,19 @@ struct Renderer::Impl {
             const Light& l = scene.lights[i];
             const uint32_t kind =
                 l.kind == LightKind::Point ? gpu::kLightPoint : gpu::kLightDirectional;
-            f.lights[i].vector = glm::vec4(glm::vec3(l.vector), float(kind));
+            // Lighting is done in view space; transform in double.
+            const glm::dvec3 v = l.kind == LightKind::Point
+                                     ? glm::dvec3(view * glm::dvec4(l.vector, 1.0))
+                                     : glm::dmat3(view) * l.vector;
+            f.lights[i].vector = glm::vec4(glm::vec3(v), float(kind));
             f.lights[i].radiance = glm::vec4(glm::vec3(l.radiance), 0.0f);
         }
         std::memcpy(frameUniforms.mapped, &f, sizeof f);
     }
 
     void recordDraws(VkCommandBuffer cmd) {
+        const glm::dmat4 view =
+            glm::lookAt(scene.camera.position, scene.camera.target, scene.camera.up);
         const float clear[4] = {float(scene.environment.color.r), float(scene.environment.color.g),
                                 float(scene.environment.color.b), 1.0f};
         VkRenderingAttachmentInfo colorAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -440,8 +445,9 @@ struct Renderer::Impl {
                 bound = pipeline;
             }
             gpu::ObjectConstants constants{};
-            constants.model = glm::mat4(o.model);
-            const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(o.model));
+            const glm::dmat4 modelView = view * o.model;
+            constants.modelView = glm::mat4(modelView);
+            const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(modelView));
             for (int c = 0; c < 3; ++c)
                 constants.normalColumns[c] = glm::vec4(glm::vec3(normalMatrix[c]), 0.0f);
             constants.indices = glm::uvec4(uint32_t(o.material), 0, 0, 0);

@@ -209,6 +209,59 @@ Sample Tracer::traceDirection(const glm::dvec3& direction) const {
     return sample;
 }
 
+namespace {
+
+// Frame::lower/upper: at pixels whose 3x3 neighbourhood holds more than one region id, the
+// per-channel extremes over each sample and the 8 points at +-delta around it (delta in the
+// sample grid's own pixels, so the bound follows the GPU's k-times larger render), averaged over
+// the k*k samples as the pixel value is; elsewhere the pixel value itself.
+void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int threads) {
+    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+    const double delta = options.positionTolerance / k;
+    frame.lower = frame.rgba;
+    frame.upper = frame.rgba;
+    auto boundRow = [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            const uint32_t id = frame.region[size_t(y) * width + x];
+            bool discontinuity = false;
+            for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
+                for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx) {
+                    const uint32_t n = frame.region[size_t(ny) * width + nx];
+                    discontinuity = discontinuity || n != id || n == kMixedRegion;
+                }
+            if (!discontinuity) continue;
+            glm::dvec3 lowSum(0.0), highSum(0.0);
+            for (int j = 0; j < k; ++j)
+                for (int i = 0; i < k; ++i) {
+                    glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const double px = x + (i + 0.5) / k + dx * delta;
+                            const double py = y + (j + 0.5) / k + dy * delta;
+                            const glm::dvec3 c = tracer.trace(px, py, width, height).color;
+                            low = glm::min(low, c);
+                            high = glm::max(high, c);
+                        }
+                    lowSum += low;
+                    highSum += high;
+                }
+            const size_t p = size_t(y) * width + x;
+            frame.lower[p] = glm::vec4(glm::vec3(lowSum / double(k * k)), 1.0f);
+            frame.upper[p] = glm::vec4(glm::vec3(highSum / double(k * k)), 1.0f);
+        }
+    };
+    std::atomic<int> nextRow{0};
+    auto worker = [&] {
+        for (int y = nextRow++; y < height; y = nextRow++) boundRow(y);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
 Result<Frame> render(const Scene& scene, const Options& options) {
     if (options.width <= 0 || options.height <= 0)
         return makeError("reference: image size must be positive, got " +
@@ -255,6 +308,7 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (std::thread& t : pool) t.join();
+    if (options.positionTolerance > 0.0) addBounds(tracer, options, frame, threads);
     return frame;
 }
 

@@ -28,6 +28,13 @@ struct Options {
     int threads = 0;  // 0 = std::thread::hardware_concurrency()
     // Latitude-longitude image (linear RGBA), used when scene.environment.image is set.
     const Frame* environment = nullptr;
+    // How far (in output pixels) the GPU's effective sample point may be from the pixel centre:
+    // vertices are snapped to 2^-subPixelPrecisionBits of a pixel (8 bits on lavapipe), so a
+    // silhouette or a hard texture edge can move by about that much. 4 * 2^-8 leaves room for the
+    // float32 transform. At discontinuity pixels (3x3 region ids differ) the reference samples
+    // the points at +-positionTolerance around each sample and stores their per-channel min and
+    // max in Frame::lower / Frame::upper; 0 leaves the bounds out.
+    double positionTolerance = 4.0 / 256.0;
 };
 
 // Renders the scene: linear RGBA (alpha 1) and a region id per pixel. The result is the same,

@@ -689,3 +689,59 @@ TEST(Reference, BadOptionsAreErrors) {
 
 }  // namespace
 }  // namespace texmap::reference
+
+namespace texmap::reference {
+namespace {
+
+// Bounds: equal to the value away from discontinuities, containing it everywhere, and spanning
+// both sides of an edge that passes within positionTolerance of a sample.
+TEST(ReferenceBounds, SpanBothSidesOnlyNearDiscontinuities) {
+    const Scene scene =
+        parseScene(R"({"camera": {"position": [0, 5, 0.001], "target": [0, 0, 0], "fov": 40},
+        "objects": [{"mesh": "plane", "transform": {"scale": 4},
+                     "material": {"kind": "stripes", "axis": "x", "width": 0.25,
+                                  "blend": "hard", "colors": [[0, 0, 0], [1, 1, 1]]}}],
+        "ambient": [1, 1, 1]})",
+                   "bounds.json")
+            .value();
+    for (double tolerance : {4.0 / 256.0, 0.5}) {
+        Options options;
+        options.width = 48;
+        options.height = 48;
+        options.positionTolerance = tolerance;
+        auto frame = render(scene, options);
+        ASSERT_TRUE(frame) << frame.error().message;
+        ASSERT_TRUE(frame->hasBounds());
+        int spanning = 0;
+        for (int y = 0; y < 48; ++y)
+            for (int x = 0; x < 48; ++x) {
+                const size_t i = size_t(y) * 48 + x;
+                bool uniform = true;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = std::clamp(x + dx, 0, 47), ny = std::clamp(y + dy, 0, 47);
+                        uniform =
+                            uniform && frame->region[size_t(ny) * 48 + nx] == frame->region[i];
+                    }
+                for (int c = 0; c < 3; ++c) {
+                    EXPECT_LE(frame->lower[i][c], frame->rgba[i][c]);
+                    EXPECT_GE(frame->upper[i][c], frame->rgba[i][c]);
+                    if (uniform) EXPECT_EQ(frame->lower[i][c], frame->upper[i][c]) << x << "," << y;
+                }
+                spanning += frame->upper[i].r - frame->lower[i].r > 0.5f;
+            }
+        // The edges are about 13 pixels apart, so each row has 3 or 4: half a pixel of tolerance
+        // catches about one pixel per edge per row, 2^-6 almost none.
+        if (tolerance == 0.5)
+            EXPECT_GT(spanning, 48 * 2);
+        else
+            EXPECT_LT(spanning, 48 * 2);
+    }
+    Options none;
+    none.width = none.height = 8;
+    none.positionTolerance = 0.0;
+    EXPECT_FALSE(render(scene, none)->hasBounds());
+}
+
+}  // namespace
+}  // namespace texmap::reference

@@ -6,14 +6,15 @@
 
 #include "bindings.glsl"
 
-vec3 lambertShade(vec3 albedo, vec3 n, vec3 worldPosition) {
+// All vectors in view space.
+vec3 lambertShade(vec3 albedo, vec3 n, vec3 position) {
     vec3 irradiance = frame.ambient.rgb;
     for (uint i = 0u; i < frame.counts.x; ++i) {
         Light light = frame.lights[i];
         vec3 toLight = -light.vector.xyz;
         vec3 radiance = light.radiance.rgb;
         if (uint(light.vector.w) == kLightPoint) {
-            vec3 d = light.vector.xyz - worldPosition;
+            vec3 d = light.vector.xyz - position;
             float r2 = dot(d, d);
             toLight = d * inversesqrt(r2);
             radiance /= r2;

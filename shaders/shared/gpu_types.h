@@ -30,17 +30,19 @@ TEXMAP_CONST kBindingFrame = 0u;        // uniform FrameUniforms
 TEXMAP_CONST kBindingMaterials = 1u;    // storage buffer MaterialParams[]
 TEXMAP_CONST kBindingEnvironment = 2u;  // sampler2D, latitude-longitude environment
 
-// One light. Directional: `vector` is the direction the light travels (towards the scene).
-// Point: `vector` is the world position. `radiance.rgb` is colour times intensity.
+// One light, in view space (camera at the origin). Directional: `vector` is the direction the
+// light travels (towards the scene). Point: `vector` is the position. `radiance.rgb` is colour
+// times intensity.
 struct Light {
     vec4 vector;    // xyz, w = kind (kLightDirectional or kLightPoint)
     vec4 radiance;  // rgb, w unused
 };
 
+// Geometry is drawn camera-relative: the host multiplies view * model in double and the GPU only
+// sees view-space positions, so an object 1e6 units from the world origin keeps float32 precision.
 struct FrameUniforms {
-    mat4 viewProjection;
-    vec4 cameraPosition;  // xyz world position
-    // Camera rays (as the CPU reference): for pixel-space (px, py) in a W x H image,
+    mat4 projection;
+    // World-space camera rays (as the CPU reference): for pixel-space (px, py) in a W x H image,
     // d = forward + (2 px / W - 1) right + (1 - 2 py / H) up, with right and up already scaled by
     // tan(fovY / 2) * aspect and tan(fovY / 2).
     vec4 cameraForward;
@@ -67,8 +69,8 @@ struct MaterialParams {
 // Per draw, as push constants.
 // Per draw, as push constants: 128 bytes, the minimum maxPushConstantsSize every device has.
 struct ObjectConstants {
-    mat4 model;             // object to world
-    vec4 normalColumns[3];  // columns of the inverse transpose of the model's 3x3 part
+    mat4 modelView;         // object to view space (view * model, computed in double)
+    vec4 normalColumns[3];  // columns of the inverse transpose of modelView's 3x3 part
     uvec4 indices;          // x = material index into the MaterialParams array
 };
 
