@@ -16,7 +16,7 @@ struct GraphicsPipelineDesc {
     const std::vector<uint32_t>* fragmentSpirv = nullptr;
     SpecializationValues fragmentConstants;
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkFormat colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+    VkFormat colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // undefined: no depth attachment
     bool depthTest = true;
     // Interleaved vertex attributes: stride and per-attribute (format, offset); empty for none.
