@@ -72,5 +72,27 @@ TEST_F(LeaveOut, EachVariantInUseGetsItsPipeline) {
     EXPECT_NE(pipelines[2].find("surface/tiles"), std::string::npos) << pipelines[2];
 }
 
+// Noise needs its tables, and a 3D texture with its bake pass only where a material bakes.
+TEST_F(LeaveOut, NoiseTablesAndBakedTexturesOnlyWhereUsed) {
+    const std::string base = R"({"camera": {"position": [0, 0, 4]}, "objects": [
+        {"mesh": "sphere", "material": {"kind": "marble", "strategy": "STRATEGY"}}]})";
+    for (const std::string strategy : {"per-fragment", "baked"}) {
+        std::string text = base;
+        text.replace(text.find("STRATEGY"), 8, strategy);
+        auto scene = parseScene(text, "noise.json");
+        ASSERT_TRUE(scene) << scene.error().message;
+        auto renderer = Renderer::create(ctx(), compiler(), *scene);
+        ASSERT_TRUE(renderer) << renderer.error().message;
+        const Renderer& r = **renderer;
+        EXPECT_TRUE(r.hasBuilt(BuiltKind::NoiseTable)) << strategy;
+        EXPECT_EQ(r.hasBuilt(BuiltKind::Image3D), strategy == "baked") << strategy;
+        EXPECT_EQ(r.hasBuilt(BuiltKind::ComputePipeline), strategy == "baked") << strategy;
+        EXPECT_FALSE(r.hasBuilt(BuiltKind::CubeMap));
+        EXPECT_FALSE(r.hasBuilt(BuiltKind::TessellationPipeline));
+        auto frame = (*renderer)->render({32, 32, 1});
+        ASSERT_TRUE(frame) << frame.error().message;
+    }
+}
+
 }  // namespace
 }  // namespace texmap

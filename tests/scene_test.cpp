@@ -79,13 +79,16 @@ INSTANTIATE_TEST_SUITE_P(ExampleScenes, SceneMatchesReference,
                                            SceneCase{"stripes_smooth.json", 320, 180, 1},
                                            SceneCase{"tiles.json", 320, 180, 1},
                                            SceneCase{"stripes_hard.json", 160, 90, 2},
-                                           SceneCase{"default.json", 640, 360, 1}),
-                         [](const auto& info) {
+                                           SceneCase{"default.json", 640, 360, 1},
+                                           SceneCase{"noise.json", 320, 180, 1},
+                                           SceneCase{"marble_wood.json", 320, 180, 1},
+                                           SceneCase{"noise_far.json", 320, 180, 1}),
+                         [](const auto& param) {
                              std::string name =
-                                 std::filesystem::path(info.param.file).stem().string() + "_" +
-                                 std::to_string(info.param.width) + "x" +
-                                 std::to_string(info.param.height) + "_k" +
-                                 std::to_string(info.param.samplesPerAxis);
+                                 std::filesystem::path(param.param.file).stem().string() + "_" +
+                                 std::to_string(param.param.width) + "x" +
+                                 std::to_string(param.param.height) + "_k" +
+                                 std::to_string(param.param.samplesPerAxis);
                              return name;
                          });
 

@@ -112,10 +112,12 @@ Result<CompareStats> compareFrames(const Frame& actual, const Frame& expected,
             bool accepted = false;
             if (over) {
                 ++stats.overThreshold;
-                if (rule && discontinuity && bounds) {
-                    // The reference's interval of legal values at this pixel (both sides of the
-                    // discontinuity within the rasterizer's position error), widened by the
-                    // threshold; encoding is monotone, so the bounds encode to bounds.
+                if (options.acceptDiscontinuities && bounds) {
+                    // The reference's interval of legal values at this pixel (both sides of a
+                    // discontinuity within the rasterizer's position error, the colours a noise
+                    // material takes over the footprints the GPU may use; elsewhere just the
+                    // value), widened by the threshold; encoding is monotone, so the bounds
+                    // encode to bounds.
                     const Encoded lo = encode(expected.lower[i]), hi = encode(expected.upper[i]);
                     accepted = true;
                     for (int c = 0; c < 3; ++c) {

@@ -34,9 +34,10 @@ struct CompareStats {
 
 // Encoded values are linearToSrgb(clamp(v, 0, 1)); a NaN channel (in either frame) counts as a
 // difference of 1 and so always fails. Either-side rule (options.acceptDiscontinuities and
-// expected.hasRegions()): a discontinuity pixel over threshold passes when every RGB channel of
-// actual lies within threshold of [expected.lower, expected.upper] if the expected frame has bounds
-// (the reference's legal values at that pixel), else when some expected pixel q in its 3x3
+// expected.hasRegions()): if the expected frame has bounds, a pixel over threshold passes when
+// every RGB channel of actual lies within threshold of [expected.lower, expected.upper] (the
+// reference's legal values at that pixel; equal to the value where nothing is uncertain); without
+// bounds, a discontinuity pixel over threshold passes when some expected pixel q in its 3x3
 // neighbourhood (clipped at the border) has all RGB channels within threshold of actual.
 // If diff is given it receives a linear RGBA image of the same size: passing pixels grey =
 // clamp(max |delta| / (4 * threshold), 0, 1), failing pixels red, accepted ones blue, alpha 1.

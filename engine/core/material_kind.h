@@ -40,6 +40,9 @@ class MaterialKind {
     // The value of the surface shader's specialization constant 0 (the variant).
     virtual uint32_t variant(const MaterialDesc&) const { return 0; }
     virtual std::string variantName(uint32_t variant) const { return std::to_string(variant); }
+    // Preprocessor defines a variant needs besides its specialization constant: for variants
+    // whose descriptor interface differs (a variant that samples a baked texture declares it).
+    virtual std::map<std::string, std::string> shaderDefines(uint32_t) const { return {}; }
     // Beyond its surface pipeline, what the material needs (textures, tables, ...).
     virtual void addFeatures(const MaterialDesc&, SceneFeatures&) const {}
 };

@@ -54,6 +54,12 @@ struct NoiseTables {
     std::array<int, kSize> permutation;       // P: a permutation of 0..255
 };
 
+// The mean of |n| over space, which turbulence puts in place of octaves removed by the footprint
+// clamp; measured by NoiseFractal.MeasureTurbulenceMean (engine/reference/noise_test.cpp) over 1e6
+// points of one period with makeNoiseTables(0). Seeds 1..3 are within 1.5%.
+inline constexpr double kTurbulenceMeanHermite = 0.14764294643166023;  // measured, see above
+inline constexpr double kTurbulenceMeanQuintic = 0.15600442539751341;  // measured, see above
+
 // The tables of the procedure above.
 NoiseTables makeNoiseTables(uint64_t seed);
 

@@ -177,8 +177,8 @@ Result<Scene> parseScene(const std::string& text, const std::string& path,
     for (const std::string& o : overrides) TEXMAP_TRY(applyOverride(document, o, path));
 
     JsonReader root(document, path, "");
-    TEXMAP_TRY(
-        root.allowOnlyKeys({"camera", "materials", "objects", "lights", "ambient", "environment"}));
+    TEXMAP_TRY(root.allowOnlyKeys(
+        {"camera", "materials", "objects", "lights", "ambient", "environment", "noise"}));
     Scene scene;
     scene.path = path;
     scene.name = std::filesystem::path(path).stem().string();
@@ -239,6 +239,13 @@ Result<Scene> parseScene(const std::string& text, const std::string& path,
         }
     }
     TEXMAP_TRY_ASSIGN(scene.ambient, root.color("ambient", glm::dvec3(0.0)));
+    if (root.has("noise")) {
+        JsonReader noise = root.child("noise");
+        TEXMAP_TRY(noise.allowOnlyKeys({"seed"}));
+        int seed;
+        TEXMAP_TRY_ASSIGN(seed, noise.integer("seed", 0, 0, 1 << 30));
+        scene.noiseSeed = uint64_t(seed);
+    }
 
     if (root.has("environment")) {
         JsonReader env = root.child("environment");

@@ -53,6 +53,7 @@ struct Scene {
     std::vector<Light> lights;
     glm::dvec3 ambient{0.0};
     Environment environment;
+    uint64_t noiseSeed = 0;  // seed of the noise tables (engine/core/noise_tables.h)
 };
 
 // Reads and validates a scene. `overrides` are "key.path=value" strings applied to the JSON

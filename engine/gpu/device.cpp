@@ -197,6 +197,8 @@ Result<std::unique_ptr<Context>> Context::create(const DeviceOptions& options) {
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    features13.maintenance4 =
+        VK_TRUE;  // required in 1.3; SPIR-V 1.6 compute shaders use LocalSizeId
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
     features.features.samplerAnisotropy = ctx->features_.samplerAnisotropy;
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};

@@ -7,6 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 
+#include "core/materials/noise_family.h"
+#include "core/noise_tables.h"
 #include "core/texture_image.h"
 #include "pipelines.h"
 #include "vk_check.h"
@@ -20,6 +22,10 @@ namespace {
 // warm: RGBA8 18 ms, RGBA32F 24 ms, RGBA16F 32 ms GPU time, measured side by side).
 constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kBakedFieldFormat = VK_FORMAT_R32_SFLOAT;
+// Every pass sees the same push constants and set 0.
+constexpr VkShaderStageFlags kStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
 
 struct Vertex {
     glm::vec3 position;
@@ -104,6 +110,20 @@ struct Renderer::Impl {
     std::vector<SurfacePipeline> surfaces;
     UniquePipeline background;
     UniqueQueryPool timestamps;
+    Buffer noiseTables;
+    // One 3D texture per material with the baked strategy.
+    struct BakedField {
+        size_t material = 0;
+        Image image;
+        VkDescriptorSet readSet = VK_NULL_HANDLE;   // sampler3D, surface pass
+        VkDescriptorSet writeSet = VK_NULL_HANDLE;  // image3D, bake pass
+    };
+    std::vector<BakedField> baked;
+    UniqueSampler bakedSampler;
+    UniqueDescriptorSetLayout bakedReadLayout, bakedWriteLayout;
+    UniquePipelineLayout bakePipelineLayout;
+    std::vector<std::pair<std::pair<std::string, uint32_t>, UniquePipeline>> bakePipelines;
+    std::vector<gpu::MaterialParams> packed;
     std::unique_ptr<Target> target;
 
     Impl(Context& c, ShaderCompiler& s, const Scene& sc) : ctx(c), compiler(s), scene(sc) {}
@@ -146,9 +166,16 @@ struct Renderer::Impl {
     }
 
     Status buildMaterials() {
-        std::vector<gpu::MaterialParams> params;
-        for (const MaterialDesc& m : scene.materials)
+        std::vector<gpu::MaterialParams>& params = packed;
+        for (size_t i = 0; i < scene.materials.size(); ++i) {
+            const MaterialDesc& m = scene.materials[i];
             params.push_back(findMaterialKind(m.kind)->pack(m));
+            if (isNoiseFamily(m) && isBaked(m)) {
+                const BakeDomain d = noiseBakeDomain(scene, i);
+                params.back().bakeOrigin = glm::vec4(glm::vec3(d.origin), 0.0f);
+                params.back().bakeInvExtent = glm::vec4(glm::vec3(1.0 / d.extent), 0.0f);
+            }
+        }
         if (params.empty()) params.emplace_back();
         TEXMAP_TRY_ASSIGN(
             materials,
@@ -199,13 +226,109 @@ struct Renderer::Impl {
         return Ok{};
     }
 
+    Status buildNoiseTables() {
+        const NoiseTables tables = makeNoiseTables(scene.noiseSeed);
+        gpu::NoiseTablesGpu g{};
+        for (int i = 0; i < NoiseTables::kSize; ++i) {
+            g.gradients[i] = glm::vec4(glm::vec3(tables.gradients[i]), 0.0f);
+            g.permutedGradients[i] =
+                glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]), 0.0f);
+            g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
+        }
+        g.turbulenceMean =
+            glm::vec4(float(kTurbulenceMeanHermite), float(kTurbulenceMeanQuintic), 0.0f, 0.0f);
+        TEXMAP_TRY_ASSIGN(noiseTables, createBufferWithData(ctx, &g, sizeof g,
+                                                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
+        record(BuiltKind::NoiseTable, "noise tables (seed " + std::to_string(scene.noiseSeed) + ")",
+               "256 gradients by rejection sampling + permutation, " + std::to_string(sizeof g) +
+                   " bytes");
+        return Ok{};
+    }
+
+    Status buildBakedImages() {
+        VkFormatProperties props;
+        vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), kBakedFieldFormat, &props);
+        const VkFormatFeatureFlags need =
+            VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+        if ((props.optimalTilingFeatures & need) != need)
+            return makeError(
+                "baked noise needs R32_SFLOAT storage images with linear filtering, which " +
+                ctx.info().name + " does not offer");
+        for (size_t i = 0; i < scene.materials.size(); ++i) {
+            const MaterialDesc& m = scene.materials[i];
+            bool used = false;
+            for (const SceneObject& o : scene.objects) used = used || o.material == i;
+            if (!used || !isNoiseFamily(m) || !isBaked(m)) continue;
+            const BakeDomain d = noiseBakeDomain(scene, i);
+            ImageDesc desc;
+            desc.name = "baked field of " + m.name;
+            desc.kind = ImageKind::Image3D;
+            desc.format = kBakedFieldFormat;
+            desc.width = desc.height = desc.depth = uint32_t(d.resolution);
+            desc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+            BakedField field;
+            field.material = i;
+            TEXMAP_TRY_ASSIGN(field.image, createImage(ctx, desc));
+            record(BuiltKind::Image3D, desc.name,
+                   std::to_string(d.resolution) + "^3 R32F over q-box " +
+                       std::to_string(d.extent.x) + " x " + std::to_string(d.extent.y) + " x " +
+                       std::to_string(d.extent.z));
+            baked.push_back(std::move(field));
+        }
+        VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        info.magFilter = info.minFilter = VK_FILTER_LINEAR;  // trilinear in u, v, w
+        info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        info.addressModeU = info.addressModeV = info.addressModeW =
+            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        VkSampler sampler = VK_NULL_HANDLE;
+        TEXMAP_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
+        bakedSampler = UniqueSampler(ctx.device(), sampler);
+        record(BuiltKind::Sampler, "baked fields", "linear in u, v, w, clamp to edge");
+        return Ok{};
+    }
+
+    Result<UniqueDescriptorSetLayout> makeSetLayout(
+        const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+        VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        info.bindingCount = uint32_t(bindings.size());
+        info.pBindings = bindings.data();
+        VkDescriptorSetLayout raw = VK_NULL_HANDLE;
+        TEXMAP_VK(vkCreateDescriptorSetLayout(ctx.device(), &info, nullptr, &raw));
+        return UniqueDescriptorSetLayout(ctx.device(), raw);
+    }
+
+    Result<UniquePipelineLayout> makePipelineLayout(
+        const std::vector<VkDescriptorSetLayout>& sets) {
+        VkPushConstantRange push{kStages, 0, sizeof(gpu::ObjectConstants)};
+        VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        info.setLayoutCount = uint32_t(sets.size());
+        info.pSetLayouts = sets.data();
+        info.pushConstantRangeCount = 1;
+        info.pPushConstantRanges = &push;
+        VkPipelineLayout raw = VK_NULL_HANDLE;
+        TEXMAP_VK(vkCreatePipelineLayout(ctx.device(), &info, nullptr, &raw));
+        return UniquePipelineLayout(ctx.device(), raw);
+    }
+
+    Result<VkDescriptorSet> allocateSet(VkDescriptorSetLayout layout) {
+        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        alloc.descriptorPool = descriptorPool;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &layout;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        TEXMAP_VK(vkAllocateDescriptorSets(ctx.device(), &alloc, &set));
+        return set;
+    }
+
     Status buildDescriptors() {
         std::vector<VkDescriptorSetLayoutBinding> bindings = {
-            {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-             VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+            {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
+            {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
         };
+        if (noiseTables.buffer)
+            bindings.push_back(
+                {gpu::kBindingNoiseTables, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr});
         if (environment)
             bindings.push_back({gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
@@ -217,22 +340,30 @@ struct Renderer::Impl {
         TEXMAP_VK(vkCreateDescriptorSetLayout(ctx.device(), &layoutInfo, nullptr, &rawLayout));
         setLayout = UniqueDescriptorSetLayout(ctx.device(), rawLayout);
 
-        VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                                 sizeof(gpu::ObjectConstants)};
-        VkPipelineLayoutCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-        pipelineInfo.setLayoutCount = 1;
-        pipelineInfo.pSetLayouts = &rawLayout;
-        pipelineInfo.pushConstantRangeCount = 1;
-        pipelineInfo.pPushConstantRanges = &push;
-        VkPipelineLayout rawPipelineLayout = VK_NULL_HANDLE;
-        TEXMAP_VK(vkCreatePipelineLayout(ctx.device(), &pipelineInfo, nullptr, &rawPipelineLayout));
-        pipelineLayout = UniquePipelineLayout(ctx.device(), rawPipelineLayout);
+        if (!baked.empty()) {
+            TEXMAP_TRY_ASSIGN(
+                bakedReadLayout,
+                makeSetLayout({{gpu::kBindingBakedField, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}));
+            TEXMAP_TRY_ASSIGN(
+                bakedWriteLayout,
+                makeSetLayout({{gpu::kBindingBakedField, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+                                VK_SHADER_STAGE_COMPUTE_BIT, nullptr}}));
+            TEXMAP_TRY_ASSIGN(pipelineLayout, makePipelineLayout({rawLayout, bakedReadLayout}));
+            TEXMAP_TRY_ASSIGN(bakePipelineLayout,
+                              makePipelineLayout({rawLayout, bakedWriteLayout}));
+        } else {
+            TEXMAP_TRY_ASSIGN(pipelineLayout, makePipelineLayout({rawLayout}));
+        }
 
-        std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+        const uint32_t bakedCount = uint32_t(baked.size());
+        std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-        if (environment) sizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1});
+        if (environment || bakedCount)
+            sizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1 + bakedCount});
+        if (bakedCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bakedCount});
         VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        poolInfo.maxSets = 1;
+        poolInfo.maxSets = 1 + 2 * bakedCount;
         poolInfo.poolSizeCount = uint32_t(sizes.size());
         poolInfo.pPoolSizes = sizes.data();
         VkDescriptorPool rawPool = VK_NULL_HANDLE;
@@ -258,6 +389,37 @@ struct Renderer::Impl {
         writes[1].descriptorCount = 1;
         writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[1].pBufferInfo = &materialInfo;
+        VkDescriptorBufferInfo noiseInfo{noiseTables.buffer, 0, VK_WHOLE_SIZE};
+        if (noiseTables.buffer) {
+            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            w.dstSet = descriptorSet;
+            w.dstBinding = gpu::kBindingNoiseTables;
+            w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+            w.pBufferInfo = &noiseInfo;
+            writes.push_back(w);
+        }
+        std::vector<VkDescriptorImageInfo> bakedInfos;
+        bakedInfos.reserve(2 * baked.size());
+        for (BakedField& f : baked) {
+            TEXMAP_TRY_ASSIGN(f.readSet, allocateSet(bakedReadLayout));
+            TEXMAP_TRY_ASSIGN(f.writeSet, allocateSet(bakedWriteLayout));
+            bakedInfos.push_back(
+                {bakedSampler, f.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+            VkWriteDescriptorSet r{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            r.dstSet = f.readSet;
+            r.dstBinding = gpu::kBindingBakedField;
+            r.descriptorCount = 1;
+            r.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            r.pImageInfo = &bakedInfos.back();
+            writes.push_back(r);
+            bakedInfos.push_back({VK_NULL_HANDLE, f.image.view, VK_IMAGE_LAYOUT_GENERAL});
+            VkWriteDescriptorSet w = r;
+            w.dstSet = f.writeSet;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+            w.pImageInfo = &bakedInfos.back();
+            writes.push_back(w);
+        }
         if (environment) {
             envInfo = {environmentSampler, environment->view,
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -280,16 +442,28 @@ struct Renderer::Impl {
                 shader({"surface.vert.glsl", ShaderStage::Vertex, {}, {}}, "surface.vert.glsl"));
             for (const auto& [kind, variants] : features.surfaceVariants) {
                 const std::string materialFile = "materials/" + kind + ".glsl";
-                TEXMAP_TRY_ASSIGN(std::vector<uint32_t> fragment,
-                                  shader({"surface.frag.glsl",
-                                          ShaderStage::Fragment,
-                                          {},
-                                          {{"texmap/material.glsl", materialFile}}},
-                                         "surface.frag.glsl + " + materialFile));
+                const MaterialKind* materialKind = findMaterialKind(kind);
+                // Variants that share their defines share one fragment shader.
+                std::map<std::map<std::string, std::string>, std::vector<uint32_t>> fragments;
+                for (uint32_t variant : variants) {
+                    const auto defines = materialKind->shaderDefines(variant);
+                    auto found = fragments.find(defines);
+                    if (found == fragments.end()) {
+                        std::string label = "surface.frag.glsl + " + materialFile;
+                        for (const auto& [name, value] : defines) label += " + " + name;
+                        TEXMAP_TRY_ASSIGN(std::vector<uint32_t> spirv,
+                                          shader({"surface.frag.glsl",
+                                                  ShaderStage::Fragment,
+                                                  defines,
+                                                  {{"texmap/material.glsl", materialFile}}},
+                                                 label));
+                        found = fragments.emplace(defines, std::move(spirv)).first;
+                    }
+                }
                 for (uint32_t variant : variants) {
                     GraphicsPipelineDesc desc;
                     desc.vertexSpirv = &vertex;
-                    desc.fragmentSpirv = &fragment;
+                    desc.fragmentSpirv = &fragments.at(materialKind->shaderDefines(variant));
                     desc.fragmentConstants = {variant};
                     desc.layout = pipelineLayout;
                     desc.colorFormat = kColorFormat;
@@ -325,6 +499,26 @@ struct Renderer::Impl {
             record(BuiltKind::GraphicsPipeline, "background",
                    "latitude-longitude environment image");
         }
+        for (const BakedField& f : baked) {
+            const MaterialDesc& m = scene.materials[f.material];
+            const uint32_t variant = findMaterialKind(m.kind)->variant(m);
+            bool have = false;
+            for (const auto& [key, pipeline] : bakePipelines)
+                have = have || key == std::make_pair(m.kind, variant);
+            if (have) continue;
+            const std::string materialFile = "materials/" + m.kind + ".glsl";
+            TEXMAP_TRY_ASSIGN(std::vector<uint32_t> compute,
+                              shader({"bake_field.comp.glsl",
+                                      ShaderStage::Compute,
+                                      {},
+                                      {{"texmap/material.glsl", materialFile}}},
+                                     "bake_field.comp.glsl + " + materialFile));
+            TEXMAP_TRY_ASSIGN(UniquePipeline pipeline,
+                              createComputePipeline(ctx, compute, bakePipelineLayout, {variant}));
+            record(BuiltKind::ComputePipeline, "bake/" + m.kind,
+                   "variant " + findMaterialKind(m.kind)->variantName(variant));
+            bakePipelines.emplace_back(std::make_pair(m.kind, variant), std::move(pipeline));
+        }
         VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
         queryInfo.queryCount = 3;
@@ -332,6 +526,30 @@ struct Renderer::Impl {
         TEXMAP_VK(vkCreateQueryPool(ctx.device(), &queryInfo, nullptr, &pool));
         timestamps = UniqueQueryPool(ctx.device(), pool);
         return Ok{};
+    }
+
+    // All bakes in one submission: one dispatch per baked material, 8x8x1 invocations a group.
+    Status runBakes() {
+        if (baked.empty()) return Ok{};
+        TEXMAP_TRY_ASSIGN(VkCommandBuffer cmd, ctx.beginCommands());
+        for (BakedField& f : baked) {
+            transitionImage(cmd, f.image, VK_IMAGE_LAYOUT_GENERAL);
+            const MaterialDesc& m = scene.materials[f.material];
+            const std::pair<std::string, uint32_t> key{m.kind,
+                                                       findMaterialKind(m.kind)->variant(m)};
+            for (const auto& [k, pipeline] : bakePipelines)
+                if (k == key) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+            const VkDescriptorSet sets[2] = {descriptorSet, f.writeSet};
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, bakePipelineLayout, 0, 2,
+                                    sets, 0, nullptr);
+            gpu::ObjectConstants constants{};
+            constants.indices = glm::uvec4(uint32_t(f.material), 0, 0, 0);
+            vkCmdPushConstants(cmd, bakePipelineLayout, kStages, 0, sizeof constants, &constants);
+            const uint32_t n = f.image.desc.width;
+            vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, n);
+            transitionImage(cmd, f.image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        }
+        return ctx.submitAndWait(cmd);
     }
 
     Status ensureTarget(int width, int height) {
@@ -429,9 +647,7 @@ struct Renderer::Impl {
                                 &descriptorSet, 0, nullptr);
         if (background) {
             gpu::ObjectConstants none{};
-            vkCmdPushConstants(cmd, pipelineLayout,
-                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof none, &none);
+            vkCmdPushConstants(cmd, pipelineLayout, kStages, 0, sizeof none, &none);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, background);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         }
@@ -446,6 +662,10 @@ struct Renderer::Impl {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 bound = pipeline;
             }
+            for (const BakedField& f : baked)
+                if (f.material == o.material)
+                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 1,
+                                            1, &f.readSet, 0, nullptr);
             gpu::ObjectConstants constants{};
             const glm::dmat4 modelView = view * o.model;
             constants.modelView = glm::mat4(modelView);
@@ -453,9 +673,7 @@ struct Renderer::Impl {
             for (int c = 0; c < 3; ++c)
                 constants.normalColumns[c] = glm::vec4(glm::vec3(normalMatrix[c]), 0.0f);
             constants.indices = glm::uvec4(uint32_t(o.material), 0, 0, 0);
-            vkCmdPushConstants(cmd, pipelineLayout,
-                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof constants, &constants);
+            vkCmdPushConstants(cmd, pipelineLayout, kStages, 0, sizeof constants, &constants);
             const GpuMesh& mesh = meshes.at(o.mesh.get());
             VkDeviceSize offset = 0;
             VkBuffer vb = mesh.vertices.buffer;
@@ -479,9 +697,12 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Context& ctx, ShaderCompiler&
     renderer->features_ = deriveFeatures(scene);
     TEXMAP_TRY(r.buildMeshes());
     TEXMAP_TRY(r.buildMaterials());
+    if (renderer->features_.noiseTables) TEXMAP_TRY(r.buildNoiseTables());
     if (renderer->features_.environmentImage) TEXMAP_TRY(r.buildEnvironment());
+    if (renderer->features_.textures3D) TEXMAP_TRY(r.buildBakedImages());
     TEXMAP_TRY(r.buildDescriptors());
     TEXMAP_TRY(r.buildPipelines(renderer->features_));
+    TEXMAP_TRY(r.runBakes());
     return renderer;
 }
 
@@ -569,7 +790,8 @@ Result<Frame> Renderer::render(const RenderOptions& options, RenderTimings* timi
     }
 
     Frame frame(width, height);
-    std::memcpy(frame.rgba.data(), r.target->readback.mapped, frame.rgba.size() * sizeof(glm::vec4));
+    std::memcpy(frame.rgba.data(), r.target->readback.mapped,
+                frame.rgba.size() * sizeof(glm::vec4));
     if (k > 1) return downsample(frame, k);
     return frame;
 }

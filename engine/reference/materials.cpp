@@ -1,8 +1,13 @@
 #include "materials.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <thread>
+
+#include "core/scene.h"
 
 namespace texmap::reference {
 
@@ -52,6 +57,129 @@ uint32_t tilesRegion(const MaterialDesc& m, const glm::dvec3& p) {
     return uint32_t(hashValues({uint64_t(cell.x), uint64_t(cell.y), uint64_t(cell.z)}));
 }
 
+// Adapters for the kinds that read only the point.
+template <glm::dvec3 (*Albedo)(const MaterialDesc&, const glm::dvec3&),
+          uint32_t (*Region)(const MaterialDesc&, const glm::dvec3&)>
+MaterialValue pointEvaluate(const MaterialDesc& m, const SurfaceHit& hit, const MaterialInputs&) {
+    return {Albedo(m, hit.objectPoint), Region(m, hit.objectPoint)};
+}
+
+// --- the noise family (engine/core/materials/noise_family.h) --------------------------------
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// GLSL mix(a, b, t).
+glm::dvec3 blend(const glm::dvec3& a, const glm::dvec3& b, double t) {
+    return (1.0 - t) * a + t * b;
+}
+
+// f at the hit. Per fragment: q = scale p + offset with the offset as given (the noise has
+// period 256, so this equals the GPU's reduced offset exactly; with "rebase": false the GPU uses
+// the naive float offset on purpose and the reference stays exact), footprint
+// scale * max(|dP/dx|, |dP/dy|). Baked: the trilinear lookup of the baked grid at
+// q = scale p + gpuNoiseOffset(m), the q of the GPU's bake domain (noiseBakeDomain).
+double familyField(const MaterialDesc& m, const SurfaceHit& hit, const MaterialInputs& in) {
+    const double scale = m.scalar("scale");
+    if (isBaked(m)) {
+        if (!in.baked) return kNaN;
+        return in.baked->sample(scale * hit.objectPoint + gpuNoiseOffset(m));
+    }
+    if (!in.noise) return kNaN;
+    const double footprint = scale * std::max(glm::length(hit.dPdx), glm::length(hit.dPdy));
+    return noiseField(m, *in.noise, scale * hit.objectPoint + m.vector("offset"), footprint);
+}
+
+// noise: t = 0.5 + 0.5 f (noise, fbm) or t = f (turbulence), colour = mix(c0, c1, clamp(t, 0, 1)).
+MaterialValue noiseEvaluate(const MaterialDesc& m, const SurfaceHit& hit,
+                            const MaterialInputs& in) {
+    const double f = familyField(m, hit, in);
+    const double t = m.option("field") == "turbulence" ? f : 0.5 + 0.5 * f;
+    return {blend(m.vector("color0"), m.vector("color1"), std::clamp(t, 0.0, 1.0)), 0};
+}
+
+// marble: v = sin(frequency dot(p, axis) + amplitude f), t = (1 + v) / 2, ramp through the
+// colours evenly spaced: two: mix(c0, c1, t); three: [0, 1/2] c0 -> c1, [1/2, 1] c1 -> c2.
+MaterialValue marbleEvaluate(const MaterialDesc& m, const SurfaceHit& hit,
+                             const MaterialInputs& in) {
+    const double f = familyField(m, hit, in);
+    const double v = std::sin(m.scalar("frequency") * glm::dot(hit.objectPoint, m.vector("axis")) +
+                              m.scalar("amplitude") * f);
+    const double t = 0.5 * (1.0 + v);
+    const glm::dvec3 c0 = m.vector("color0"), c1 = m.vector("color1");
+    if (m.scalar("colorCount") != 3.0) return {blend(c0, c1, t), 0};
+    return {t <= 0.5 ? blend(c0, c1, 2.0 * t) : blend(c1, m.vector("color2"), 2.0 * t - 1.0), 0};
+}
+
+// wood: r = |p - dot(p, axis) axis|, x = frequency r + amplitude f, t = fract(x) = x - floor(x),
+// colour = mix(c0, c1, t); the ring index floor(x) is the region (t jumps from 1 to 0 there).
+MaterialValue woodEvaluate(const MaterialDesc& m, const SurfaceHit& hit, const MaterialInputs& in) {
+    const double f = familyField(m, hit, in);
+    const glm::dvec3 axis = m.vector("axis"), p = hit.objectPoint;
+    const double r = glm::length(p - glm::dot(p, axis) * axis);
+    const double x = m.scalar("frequency") * r + m.scalar("amplitude") * f;
+    const double ring = std::floor(x);
+    // A double outside the int64 range (or NaN) has no integer to convert to.
+    const uint32_t region = std::abs(ring) < 0x1.0p62 ? foldToUint32(int64_t(ring)) : 0u;
+    return {blend(m.vector("color0"), m.vector("color1"), x - ring), region};
+}
+
+// mottled: t = smoothstep(threshold - softness, threshold + softness, f) with smoothstep(a, b, x) =
+// s^2 (3 - 2s), s = clamp((x - a) / (b - a), 0, 1); softness 0: t = f > threshold ? 1 : 0, and
+// that bit is the region (the only discontinuity).
+MaterialValue mottledEvaluate(const MaterialDesc& m, const SurfaceHit& hit,
+                              const MaterialInputs& in) {
+    const double f = familyField(m, hit, in);
+    const double threshold = m.scalar("threshold"), softness = m.scalar("softness");
+    const glm::dvec3 c0 = m.vector("color0"), c1 = m.vector("color1");
+    if (std::isnan(f)) return {glm::dvec3(kNaN), 0};
+    if (softness == 0.0) {
+        const bool above = f > threshold;
+        return {above ? c1 : c0, above ? 1u : 0u};
+    }
+    const double a = threshold - softness, b = threshold + softness;
+    const double s = std::clamp((f - a) / (b - a), 0.0, 1.0);
+    return {blend(c0, c1, s * s * (3.0 - 2.0 * s)), 0};
+}
+
+Status validateNoiseFamily(const MaterialDesc& m) {
+    const std::string where = "material \"" + m.name + "\" (kind \"" + m.kind + "\")";
+    const double octaves = m.scalar("octaves");
+    if (!(octaves >= 1.0 && octaves <= 64.0 && octaves == std::floor(octaves)))
+        return makeError(where + ": octaves must be an integer in [1, 64]");
+    if (!(m.scalar("scale") > 0.0) || !std::isfinite(m.scalar("scale")))
+        return makeError(where + ": scale must be positive and finite");
+    if (isBaked(m)) {
+        const double n = m.scalar("bakeResolution");
+        if (!(n >= 1.0 && n <= 512.0 && n == std::floor(n)))
+            return makeError(where + ": bakeResolution must be an integer in [1, 512]");
+    }
+    if (m.kind == "marble" && m.scalar("colorCount") != 2.0 && m.scalar("colorCount") != 3.0)
+        return makeError(where + ": colorCount must be 2 or 3");
+    if (m.kind == "mottled" && !(m.scalar("softness") >= 0.0))
+        return makeError(where + ": softness must be >= 0");
+    return Ok{};
+}
+
+// What every noise-family evaluator reads, plus `scalars` and `vectors` of the kind.
+MaterialEvaluator noiseFamilyEvaluator(
+    std::string_view kind, std::vector<std::string> scalars, std::vector<std::string> vectors,
+    MaterialValue (*evaluate)(const MaterialDesc&, const SurfaceHit&, const MaterialInputs&)) {
+    MaterialEvaluator e;
+    e.kind = kind;
+    e.scalars = {"scale", "octaves", "lacunarity", "gain", "bakeResolution"};
+    e.scalars.insert(e.scalars.end(), scalars.begin(), scalars.end());
+    e.vectors = {"offset", "color0", "color1"};
+    e.vectors.insert(e.vectors.end(), vectors.begin(), vectors.end());
+    e.options = {{"field", {"noise", "fbm", "turbulence"}},
+                 {"weight", {"hermite", "quintic"}},
+                 {"strategy", {"per-fragment", "baked"}},
+                 {"rebase", {"true", "false"}}};
+    e.evaluate = evaluate;
+    e.usesNoise = true;
+    e.validate = validateNoiseFamily;
+    return e;
+}
+
 // The table: one entry per kind.
 const std::vector<MaterialEvaluator>& evaluators() {
     static const std::vector<MaterialEvaluator> table = {
@@ -59,11 +187,28 @@ const std::vector<MaterialEvaluator>& evaluators() {
          {"width"},
          {"axis", "color0", "color1"},
          {{"blend", {"hard", "smooth"}}},
-         stripesAlbedo,
-         stripesRegion},
-        {"tiles", {"size"}, {"color0", "color1"}, {}, tilesAlbedo, tilesRegion},
+         pointEvaluate<stripesAlbedo, stripesRegion>},
+        {"tiles", {"size"}, {"color0", "color1"}, {}, pointEvaluate<tilesAlbedo, tilesRegion>},
+        noiseFamilyEvaluator("noise", {}, {}, noiseEvaluate),
+        noiseFamilyEvaluator("marble", {"colorCount", "frequency", "amplitude"}, {"color2", "axis"},
+                             marbleEvaluate),
+        noiseFamilyEvaluator("wood", {"frequency", "amplitude"}, {"axis"}, woodEvaluate),
+        noiseFamilyEvaluator("mottled", {"threshold", "softness"}, {}, mottledEvaluate),
     };
     return table;
+}
+
+// Runs body(i) for i in [0, count) on `threads` std::threads (each i exactly once, on one thread).
+template <typename Body>
+void parallelFor(int count, int threads, const Body& body) {
+    std::atomic<int> next{0};
+    auto worker = [&] {
+        for (int i = next++; i < count; i = next++) body(i);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min(threads, count); ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
 }
 
 // The finaliser of SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number
@@ -121,19 +266,129 @@ Status checkMaterial(const MaterialDesc& m) {
             return makeError(where + ": option \"" + option.name + "\" has unsupported value \"" +
                              found->second + "\"");
     }
+    if (e->validate) return e->validate(m);
     return Ok{};
 }
 
-glm::dvec3 materialAlbedo(const MaterialDesc& m, const glm::dvec3& objectPoint) {
+MaterialValue evaluateMaterial(const MaterialDesc& m, const SurfaceHit& hit,
+                               const MaterialInputs& inputs) {
     const MaterialEvaluator* e = findMaterialEvaluator(m.kind);
-    if (!e) return glm::dvec3(std::numeric_limits<double>::quiet_NaN());
-    return e->albedo(m, objectPoint);
+    if (!e) return {glm::dvec3(std::numeric_limits<double>::quiet_NaN()), 0};
+    return e->evaluate(m, hit, inputs);
+}
+
+glm::dvec3 materialAlbedo(const MaterialDesc& m, const SurfaceHit& hit,
+                          const MaterialInputs& inputs) {
+    return evaluateMaterial(m, hit, inputs).albedo;
+}
+
+uint32_t materialRegion(const MaterialDesc& m, const SurfaceHit& hit,
+                        const MaterialInputs& inputs) {
+    return evaluateMaterial(m, hit, inputs).region;
+}
+
+glm::dvec3 materialAlbedo(const MaterialDesc& m, const glm::dvec3& objectPoint) {
+    return materialAlbedo(m, SurfaceHit{objectPoint}, MaterialInputs{});
 }
 
 uint32_t materialRegion(const MaterialDesc& m, const glm::dvec3& objectPoint) {
-    const MaterialEvaluator* e = findMaterialEvaluator(m.kind);
-    if (!e) return 0;
-    return e->region(m, objectPoint);
+    return materialRegion(m, SurfaceHit{objectPoint}, MaterialInputs{});
+}
+
+FractalParams noiseFractalParams(const MaterialDesc& m) {
+    FractalParams f;
+    f.octaves = int(m.scalar("octaves"));
+    f.lacunarity = m.scalar("lacunarity");
+    f.gain = m.scalar("gain");
+    f.weight = m.option("weight") == "quintic" ? NoiseWeight::Quintic : NoiseWeight::Hermite;
+    return f;
+}
+
+double noiseField(const MaterialDesc& m, const NoiseTables& tables, const glm::dvec3& q,
+                  double footprint) {
+    const FractalParams f = noiseFractalParams(m);
+    const std::string& field = m.option("field");
+    if (field == "noise") return perlinNoise(tables, q, f.weight);
+    if (field == "fbm") return fbm(tables, q, f, footprint);
+    if (field == "turbulence") return turbulence(tables, q, f, footprint);
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+double BakedField::texel(int64_t i, int64_t j, int64_t k) const {
+    const int64_t last = domain.resolution - 1;
+    i = std::clamp<int64_t>(i, 0, last);
+    j = std::clamp<int64_t>(j, 0, last);
+    k = std::clamp<int64_t>(k, 0, last);
+    const size_t n = size_t(domain.resolution);
+    return values[(size_t(k) * n + size_t(j)) * n + size_t(i)];
+}
+
+double BakedField::sample(const glm::dvec3& q) const {
+    const double n = domain.resolution;
+    const glm::dvec3 x = (q - domain.origin) / domain.extent * n - 0.5;
+    if (!(std::abs(x.x) < 0x1.0p52 && std::abs(x.y) < 0x1.0p52 && std::abs(x.z) < 0x1.0p52))
+        return std::numeric_limits<double>::quiet_NaN();  // NaN, or far outside any index range
+    const glm::dvec3 cell = glm::floor(x), a = x - cell;
+    const int64_t i = int64_t(cell.x), j = int64_t(cell.y), k = int64_t(cell.z);
+    // Blend in x, then y, then z (the order changes only rounding).
+    double layer[2];
+    for (int dk = 0; dk < 2; ++dk) {
+        double row[2];
+        for (int dj = 0; dj < 2; ++dj)
+            row[dj] = (1.0 - a.x) * texel(i, j + dj, k + dk) + a.x * texel(i + 1, j + dj, k + dk);
+        layer[dk] = (1.0 - a.y) * row[0] + a.y * row[1];
+    }
+    return (1.0 - a.z) * layer[0] + a.z * layer[1];
+}
+
+BakedField bakeNoiseField(const MaterialDesc& m, const NoiseTables& tables,
+                          const BakeDomain& domain, int threads) {
+    BakedField baked;
+    baked.domain = domain;
+    const int n = domain.resolution;
+    baked.values.assign(size_t(n) * n * n, 0.0);
+    const double footprint = domain.texelFootprint();
+    // One slice k per task; every value depends only on its own (i, j, k).
+    parallelFor(n, threads, [&](int k) {
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const glm::dvec3 centre =
+                    domain.origin + (glm::dvec3(i, j, k) + 0.5) / double(n) * domain.extent;
+                baked.values[(size_t(k) * n + j) * n + i] =
+                    noiseField(m, tables, centre, footprint);
+            }
+    });
+    return baked;
+}
+
+MaterialContext MaterialContext::create(const Scene& scene, int threads) {
+    MaterialContext context;
+    context.baked.resize(scene.materials.size());
+    std::vector<bool> used(scene.materials.size(), false);
+    for (const SceneObject& o : scene.objects)
+        if (o.material < used.size()) used[o.material] = true;
+    bool needNoise = false;
+    for (size_t i = 0; i < used.size(); ++i) {
+        const MaterialEvaluator* e = findMaterialEvaluator(scene.materials[i].kind);
+        needNoise = needNoise || (used[i] && e && e->usesNoise);
+    }
+    if (!needNoise) return context;
+    context.noise = std::make_shared<const NoiseTables>(makeNoiseTables(scene.noiseSeed));
+    for (size_t i = 0; i < used.size(); ++i) {
+        const MaterialDesc& m = scene.materials[i];
+        const MaterialEvaluator* e = findMaterialEvaluator(m.kind);
+        if (!used[i] || !e || !e->usesNoise || !isBaked(m)) continue;
+        context.baked[i] = std::make_shared<const BakedField>(
+            bakeNoiseField(m, *context.noise, noiseBakeDomain(scene, i), threads));
+    }
+    return context;
+}
+
+MaterialInputs MaterialContext::inputs(size_t material) const {
+    MaterialInputs in;
+    in.noise = noise.get();
+    if (material < baked.size()) in.baked = baked[material].get();
+    return in;
 }
 
 }  // namespace texmap::reference

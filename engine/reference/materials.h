@@ -1,20 +1,78 @@
 // CPU evaluation of each material kind, written from the formulas in the kinds' header comments
-// (engine/core/materials/<kind>.cpp), in double precision, independently of the GLSL.
-// A new kind adds one albedo function, one region function and one entry in the table in
-// materials.cpp.
+// (engine/core/materials/<kind>.h/.cpp), in double precision, independently of the GLSL.
+// A new kind adds one evaluate function and one entry in the table in materials.cpp.
 #pragma once
 
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/material_kind.h"
+#include "core/materials/noise_family.h"
+#include "core/noise_tables.h"
 #include "core/result.h"
+#include "noise.h"
+
+namespace texmap {
+struct Scene;
+}
 
 namespace texmap::reference {
+
+// Where a camera sample meets a surface, in the object space of the hit object.
+struct SurfaceHit {
+    glm::dvec3 objectPoint{0.0};
+    // The change of the surface point for one step of the render's sample grid in image x and y
+    // (1/k output pixel at k samples per axis: the GPU renders a k-times larger image and
+    // differentiates per pixel of that image), by ray differentials against the plane of the hit
+    // triangle. Zero: no footprint (every octave kept); infinite: the differential ray was
+    // parallel to the plane or met it behind the camera (every octave faded out).
+    glm::dvec3 dPdx{0.0}, dPdy{0.0};
+};
+
+// A noise field sampled at the texel centres of an N^3 grid over a box in noise space (q), looked
+// up as Vulkan's linear filter does: the reference's model of a "baked" noise material's 3D
+// texture, in double precision.
+struct BakedField {
+    BakeDomain domain;
+    std::vector<double> values;  // texel (i, j, k) at ((k * N) + j) * N + i
+
+    // The texel with each index clamped to [0, N-1] (CLAMP_TO_EDGE).
+    double texel(int64_t i, int64_t j, int64_t k) const;
+    // Trilinear: uvw = (q - origin) / extent, x = uvw.x N - 0.5, i0 = floor(x), a = x - i0
+    // (likewise y, z), blend of the 8 texels i0..i0+1 (each index clamped).
+    double sample(const glm::dvec3& q) const;
+};
+
+// What one material's evaluation reads beyond its parameters (null when it needs none).
+struct MaterialInputs {
+    const NoiseTables* noise = nullptr;
+    const BakedField* baked = nullptr;  // only for a noise material with "strategy": "baked"
+};
+
+// The per-render data of the materials: the noise tables (makeNoiseTables(scene.noiseSeed), built
+// only if some material used by an object needs them) and one baked field per baked noise
+// material (null for every other material index).
+struct MaterialContext {
+    std::shared_ptr<const NoiseTables> noise;
+    std::vector<std::shared_ptr<const BakedField>> baked;  // indexed like Scene::materials
+
+    // Preconditions: every material used by an object passes checkMaterial. The bakes run on
+    // `threads` std::threads (<= 1: the calling thread); the values do not depend on it.
+    static MaterialContext create(const Scene& scene, int threads);
+    MaterialInputs inputs(size_t material) const;
+};
+
+// The albedo (linear RGB) and the region: a small integer that changes wherever the albedo is
+// discontinuous (constant across regions where it is continuous).
+struct MaterialValue {
+    glm::dvec3 albedo{0.0};
+    uint32_t region = 0;
+};
 
 // How one material kind is evaluated on the CPU.
 struct MaterialEvaluator {
@@ -23,14 +81,14 @@ struct MaterialEvaluator {
         std::string name;
         std::vector<std::string> values;  // the values the evaluator understands
     };
-    // Parameters the functions read, checked once before rendering.
+    // Parameters the function reads, checked once before rendering.
     std::vector<std::string> scalars, vectors;
     std::vector<Option> options;
-    // Albedo (linear RGB) at the object-space point.
-    glm::dvec3 (*albedo)(const MaterialDesc& m, const glm::dvec3& objectPoint);
-    // A small integer that changes wherever the albedo is discontinuous (constant across
-    // regions where it is continuous).
-    uint32_t (*region)(const MaterialDesc& m, const glm::dvec3& objectPoint);
+    MaterialValue (*evaluate)(const MaterialDesc& m, const SurfaceHit& hit,
+                              const MaterialInputs& inputs);
+    bool usesNoise = false;  // reads MaterialInputs::noise (and ::baked when baked)
+    // Further checks of the values (nullptr: none).
+    Status (*validate)(const MaterialDesc& m) = nullptr;
 };
 
 // nullptr for an unknown kind.
@@ -40,10 +98,28 @@ const MaterialEvaluator* findMaterialEvaluator(std::string_view kind);
 // for options, has a value the evaluator understands).
 Status checkMaterial(const MaterialDesc& m);
 
-// Dispatch by m.kind. Preconditions: checkMaterial(m) succeeds; otherwise the albedo is NaN
-// and the region 0 (render() checks first and returns an Error instead).
+// Dispatch by m.kind. Preconditions: checkMaterial(m) succeeds and `inputs` holds what the
+// evaluator uses; otherwise the albedo is NaN and the region 0 (render() checks first and returns
+// an Error instead).
+MaterialValue evaluateMaterial(const MaterialDesc& m, const SurfaceHit& hit,
+                               const MaterialInputs& inputs);
+glm::dvec3 materialAlbedo(const MaterialDesc& m, const SurfaceHit& hit,
+                          const MaterialInputs& inputs);
+uint32_t materialRegion(const MaterialDesc& m, const SurfaceHit& hit, const MaterialInputs& inputs);
+// The same at a point with no footprint and no inputs (for the kinds that need none).
 glm::dvec3 materialAlbedo(const MaterialDesc& m, const glm::dvec3& objectPoint);
 uint32_t materialRegion(const MaterialDesc& m, const glm::dvec3& objectPoint);
+
+// The noise family (engine/core/materials/noise_family.h): the fractal parameters (scalars
+// octaves, lacunarity, gain; option weight) and the field f(q) chosen by option "field":
+// "noise" -> n(q), "fbm" -> fbm(q, footprint), "turbulence" -> turbulence(q, footprint).
+FractalParams noiseFractalParams(const MaterialDesc& m);
+double noiseField(const MaterialDesc& m, const NoiseTables& tables, const glm::dvec3& q,
+                  double footprint);
+// The field at every texel centre origin + (ijk + 0.5) / N * extent with footprint
+// domain.texelFootprint(), on `threads` std::threads (the values do not depend on it).
+BakedField bakeNoiseField(const MaterialDesc& m, const NoiseTables& tables,
+                          const BakeDomain& domain, int threads);
 
 // Folds a 64-bit integer (e.g. a cell index) into 32 bits; values less than 2^32 apart stay
 // distinct.

@@ -44,8 +44,8 @@ struct FractalParams {
 // with makeNoiseTables(0): Hermite 0.147643, quintic 0.156004. Seeds 1..3 are within 1.5% (the
 // test allows 2%). The weights' means differ by 5.7% (the quintic weight stays near 1 longer, so
 // the corner terms keep more of their size), too much for one constant, hence one per weight.
-inline constexpr double kTurbulenceMeanHermite = 0.14764294643166023;  // measured, see above
-inline constexpr double kTurbulenceMeanQuintic = 0.15600442539751341;  // measured, see above
+using texmap::kTurbulenceMeanHermite;  // engine/core/noise_tables.h: the GPU uses them too
+using texmap::kTurbulenceMeanQuintic;
 double turbulenceMean(NoiseWeight w);
 
 // fbm(p) = sum_{o < octaves} gain^o * n(lacunarity^o * p) * fade_o

@@ -60,7 +60,7 @@ uint32_t hitRegion(uint32_t object, uint32_t group, uint32_t materialRegion) {
     return 1 + uint32_t(hashValues({object, group, materialRegion}) % kHitIds);
 }
 
-Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment) {
+Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int threads) {
     Tracer tracer;
     const Camera& c = scene.camera;
     tracer.camera_ = c;
@@ -117,7 +117,8 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment) {
         Object prepared;
         prepared.mesh = object.mesh;
         prepared.model = object.model;
-        prepared.normalMatrix = glm::transpose(glm::inverse(linear));
+        prepared.inverseLinear = glm::inverse(linear);
+        prepared.normalMatrix = glm::transpose(prepared.inverseLinear);
         prepared.material = object.material;
         tracer.objects_.push_back(prepared);
 
@@ -136,6 +137,9 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment) {
         }
     }
     tracer.bvh_ = std::make_shared<const Bvh>(std::move(triangles));
+    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    tracer.materialContext_ =
+        std::make_shared<const MaterialContext>(MaterialContext::create(scene, threads));
     return tracer;
 }
 
@@ -146,8 +150,15 @@ glm::dvec3 Tracer::rayDirection(double px, double py, int width, int height) con
     return forward_ + (ndcX * tanHalfFovY_ * aspect) * right_ + (ndcY * tanHalfFovY_) * up_;
 }
 
-Sample Tracer::trace(double px, double py, int width, int height) const {
-    return traceDirection(rayDirection(px, py, width, height));
+RayDifferential Tracer::rayDifferential(double px, double py, int width, int height,
+                                        int samplesPerAxis) const {
+    const double step = 1.0 / samplesPerAxis;
+    return {rayDirection(px + step, py, width, height), rayDirection(px, py + step, width, height)};
+}
+
+Sample Tracer::trace(double px, double py, int width, int height, int samplesPerAxis) const {
+    const RayDifferential differential = rayDifferential(px, py, width, height, samplesPerAxis);
+    return traceDirection(rayDirection(px, py, width, height), &differential);
 }
 
 glm::dvec3 Tracer::background(const glm::dvec3& direction) const {
@@ -156,7 +167,72 @@ glm::dvec3 Tracer::background(const glm::dvec3& direction) const {
     return environment_.intensity * sampleLatLong(*environmentImage_, uv.x, uv.y);
 }
 
-Sample Tracer::traceDirection(const glm::dvec3& direction) const {
+namespace {
+
+// The world-space point where the ray o + t d meets the plane through `point` with normal `n`,
+// minus `point`; infinite when the ray is parallel to the plane or meets it at t <= 0 (behind the
+// camera): then no finite footprint exists, and an infinite one fades every octave out, as the
+// GPU's huge derivatives at a grazing silhouette do.
+glm::dvec3 planeOffset(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& point,
+                       const glm::dvec3& n) {
+    const double denominator = glm::dot(n, d);
+    const double t = glm::dot(n, point - o) / denominator;
+    if (!(t > 0.0) || !std::isfinite(t)) return glm::dvec3(std::numeric_limits<double>::infinity());
+    return o + t * d - point;
+}
+
+}  // namespace
+
+Sample Tracer::traceWithFootprint(const glm::dvec3& direction, double objectFootprint) const {
+    return shade(direction, nullptr, &objectFootprint);
+}
+
+Sample Tracer::traceDirection(const glm::dvec3& direction,
+                              const RayDifferential* differential) const {
+    return shade(direction, differential, nullptr);
+}
+
+std::optional<std::pair<double, double>> Tracer::footprintInterval(double px, double py, int width,
+                                                                   int height, int k) const {
+    const glm::dvec3 centre = rayDirection(px, py, width, height);
+    const std::optional<RayHit> hit =
+        bvh_->intersect(camera_.position, centre, camera_.nearPlane, camera_.farPlane);
+    if (!hit) return std::nullopt;
+    const Object& object = objects_[hit->object];
+    const Mesh& mesh = *object.mesh;
+    const uint32_t* index = &mesh.indices[3 * size_t(hit->triangle)];
+    const glm::dmat3 linear(object.model);
+    const glm::dvec3 p0 = glm::dvec3(mesh.positions[index[0]]),
+                     p1 = glm::dvec3(mesh.positions[index[1]]),
+                     p2 = glm::dvec3(mesh.positions[index[2]]);
+    const glm::dvec3 normal = glm::cross(linear * (p1 - p0), linear * (p2 - p0));
+    const glm::dvec3 world = camera_.position + hit->t * centre;
+    const double step = 1.0 / k;
+    // The point of the triangle's plane seen at sample offset (i, j) (in sample steps).
+    auto at = [&](int i, int j) {
+        return world + planeOffset(camera_.position,
+                                   rayDirection(px + i * step, py + j * step, width, height), world,
+                                   normal);
+    };
+    auto length = [&](const glm::dvec3& a, const glm::dvec3& b) {
+        const glm::dvec3 d = object.inverseLinear * (a - b);
+        return isFinite(d) ? glm::length(d) : std::numeric_limits<double>::infinity();
+    };
+    double lowX = std::numeric_limits<double>::infinity(), highX = 0, lowY = lowX, highY = 0;
+    for (int o = -1; o <= 1; ++o) {
+        for (int f = -1; f <= 0; ++f) {  // backward (f = -1) or forward (f = 0) difference
+            const double dx = length(at(f + 1, o), at(f, o)), dy = length(at(o, f + 1), at(o, f));
+            lowX = std::min(lowX, dx);
+            highX = std::max(highX, dx);
+            lowY = std::min(lowY, dy);
+            highY = std::max(highY, dy);
+        }
+    }
+    return std::make_pair(std::max(lowX, lowY), std::max(highX, highY));
+}
+
+Sample Tracer::shade(const glm::dvec3& direction, const RayDifferential* differential,
+                     const double* objectFootprint) const {
     Sample sample;
     const std::optional<RayHit> hit =
         bvh_->intersect(camera_.position, direction, camera_.nearPlane, camera_.farPlane);
@@ -186,7 +262,29 @@ Sample Tracer::traceDirection(const glm::dvec3& direction) const {
     const double length = glm::length(n);
     sample.normal = length > 0.0 ? n / length : glm::dvec3(0.0);
 
-    sample.albedo = materialAlbedo(material, sample.objectPoint);
+    if (differential) {
+        // Ray differentials against the plane of the hit triangle (not the mesh), mapped to
+        // object space by the inverse of the model's linear part (an offset has no translation).
+        const glm::dvec3 p0 = glm::dvec3(mesh.positions[index[0]]),
+                         p1 = glm::dvec3(mesh.positions[index[1]]),
+                         p2 = glm::dvec3(mesh.positions[index[2]]);
+        const glm::dmat3 linear(object.model);
+        const glm::dvec3 plane = glm::cross(linear * (p1 - p0), linear * (p2 - p0));
+        const glm::dvec3 ox =
+            planeOffset(camera_.position, differential->dx, sample.worldPoint, plane);
+        const glm::dvec3 oy =
+            planeOffset(camera_.position, differential->dy, sample.worldPoint, plane);
+        sample.dPdx = isFinite(ox) ? object.inverseLinear * ox : ox;
+        sample.dPdy = isFinite(oy) ? object.inverseLinear * oy : oy;
+    }
+    if (objectFootprint) {
+        sample.dPdx = glm::dvec3(*objectFootprint, 0.0, 0.0);
+        sample.dPdy = glm::dvec3(0.0);
+    }
+    const MaterialValue value =
+        evaluateMaterial(material, SurfaceHit{sample.objectPoint, sample.dPdx, sample.dPdy},
+                         materialContext_->inputs(object.material));
+    sample.albedo = value.albedo;
     // Lambert without shadows: albedo * (ambient + sum max(0, n.L) E).
     glm::dvec3 irradiance = ambient_;
     for (const Light& light : lights_) {
@@ -204,8 +302,7 @@ Sample Tracer::traceDirection(const glm::dvec3& direction) const {
         irradiance += std::max(0.0, glm::dot(sample.normal, l)) * e;
     }
     sample.color = sample.albedo * irradiance;
-    sample.region = hitRegion(hit->object, mesh.groups[hit->triangle],
-                              materialRegion(material, sample.objectPoint));
+    sample.region = hitRegion(hit->object, mesh.groups[hit->triangle], value.region);
     return sample;
 }
 
@@ -238,7 +335,7 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
                         for (int dx = -1; dx <= 1; ++dx) {
                             const double px = x + (i + 0.5) / k + dx * delta;
                             const double py = y + (j + 0.5) / k + dy * delta;
-                            const glm::dvec3 c = tracer.trace(px, py, width, height).color;
+                            const glm::dvec3 c = tracer.trace(px, py, width, height, k).color;
                             low = glm::min(low, c);
                             high = glm::max(high, c);
                         }
@@ -260,6 +357,68 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
     for (std::thread& t : pool) t.join();
 }
 
+// Where a noise material's octave clamp is active, the colour depends on the footprint, which the
+// GPU takes from finite differences (Tracer::footprintInterval): evaluate the colour at 9
+// footprints spread geometrically over that interval and widen lower/upper to their extremes,
+// averaged over the k*k samples like the pixel value.
+void addFootprintBounds(const Tracer& tracer, const Scene& scene, const Options& options,
+                        Frame& frame, int threads) {
+    bool anyNoise = false;
+    for (const MaterialDesc& m : scene.materials)
+        anyNoise = anyNoise || findMaterialEvaluator(m.kind)->usesNoise;
+    if (!anyNoise) return;
+    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+    auto boundRow = [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            glm::dvec3 lowSum(0.0), highSum(0.0);
+            bool widened = false;
+            for (int j = 0; j < k; ++j)
+                for (int i = 0; i < k; ++i) {
+                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
+                    const glm::dvec3 direction = tracer.rayDirection(px, py, width, height);
+                    const Sample centre = tracer.trace(px, py, width, height, k);
+                    glm::dvec3 low = centre.color, high = centre.color;
+                    const auto interval = centre.hit
+                                              ? tracer.footprintInterval(px, py, width, height, k)
+                                              : std::nullopt;
+                    if (interval && interval->first < interval->second) {
+                        const double a = std::max(interval->first, 1e-12);
+                        const double b = std::min(interval->second, 1e12);
+                        for (int s = 0; s <= 8; ++s) {
+                            const double fp = a * std::pow(b / a, s / 8.0);
+                            const glm::dvec3 c = tracer.traceWithFootprint(direction, fp).color;
+                            low = glm::min(low, c);
+                            high = glm::max(high, c);
+                        }
+                        if (!std::isfinite(interval->second)) {
+                            const glm::dvec3 c =
+                                tracer.traceWithFootprint(direction, interval->second).color;
+                            low = glm::min(low, c);
+                            high = glm::max(high, c);
+                        }
+                    }
+                    widened = widened || low != high;
+                    lowSum += low;
+                    highSum += high;
+                }
+            if (!widened) continue;
+            const size_t p = size_t(y) * width + x;
+            for (int c = 0; c < 3; ++c) {
+                frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
+                frame.upper[p][c] = std::max(frame.upper[p][c], float(highSum[c] / double(k * k)));
+            }
+        }
+    };
+    std::atomic<int> nextRow{0};
+    auto worker = [&] {
+        for (int y = nextRow++; y < height; y = nextRow++) boundRow(y);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+}
+
 }  // namespace
 
 Result<Frame> render(const Scene& scene, const Options& options) {
@@ -269,7 +428,9 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     if (options.samplesPerAxis < 1 || options.samplesPerAxis > 64)
         return makeError("reference: samplesPerAxis must be in [1, 64]");
     if (options.threads < 0) return makeError("reference: threads must be >= 0");
-    TEXMAP_TRY_ASSIGN(const Tracer tracer, Tracer::create(scene, options.environment));
+    int threads = options.threads > 0 ? options.threads
+                                      : int(std::max(1u, std::thread::hardware_concurrency()));
+    TEXMAP_TRY_ASSIGN(const Tracer tracer, Tracer::create(scene, options.environment, threads));
 
     const int width = options.width, height = options.height, k = options.samplesPerAxis;
     Frame frame(width, height);
@@ -284,7 +445,7 @@ Result<Frame> render(const Scene& scene, const Options& options) {
             for (int j = 0; j < k; ++j) {
                 for (int i = 0; i < k; ++i) {
                     const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
-                    const Sample s = tracer.trace(px, py, width, height);
+                    const Sample s = tracer.trace(px, py, width, height, k);
                     sum += s.color;
                     if (i == 0 && j == 0)
                         region = s.region;
@@ -297,8 +458,6 @@ Result<Frame> render(const Scene& scene, const Options& options) {
         }
     };
 
-    int threads = options.threads > 0 ? options.threads
-                                      : int(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::min(threads, height);
     std::atomic<int> nextRow{0};
     auto worker = [&] {
@@ -309,6 +468,13 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     worker();
     for (std::thread& t : pool) t.join();
     if (options.positionTolerance > 0.0) addBounds(tracer, options, frame, threads);
+    if (options.footprintBounds) {
+        if (!frame.hasBounds()) {
+            frame.lower = frame.rgba;
+            frame.upper = frame.rgba;
+        }
+        addFootprintBounds(tracer, scene, options, frame, threads);
+    }
     return frame;
 }
 

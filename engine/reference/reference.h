@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "bvh.h"
 #include "core/frame.h"
 #include "core/result.h"
 #include "core/scene.h"
+#include "materials.h"
 
 namespace texmap::reference {
 
@@ -35,6 +37,10 @@ struct Options {
     // the points at +-positionTolerance around each sample and stores their per-channel min and
     // max in Frame::lower / Frame::upper; 0 leaves the bounds out.
     double positionTolerance = 4.0 / 256.0;
+    // Widen the bounds where a noise material's octave clamp depends on the footprint: the colour
+    // is evaluated over footprintInterval() (the GPU's possible derivatives) and its extremes go
+    // into lower/upper. Off: the bounds follow positionTolerance only.
+    bool footprintBounds = true;
 };
 
 // Renders the scene: linear RGBA (alpha 1) and a region id per pixel. The result is the same,
@@ -54,32 +60,66 @@ struct Sample {
     glm::dvec3 worldPoint{0.0};
     glm::dvec3 normal{0.0};  // world-space shading normal, unit
     glm::dvec3 albedo{0.0};
+    // Object-space footprint (SurfaceHit::dPdx/dPdy): zero without ray differentials, infinite
+    // where a differential ray is parallel to the triangle's plane or meets it behind the camera.
+    glm::dvec3 dPdx{0.0}, dPdy{0.0};
+};
+
+// The directions of the camera rays one sample-grid step to the right (+x) and down (+y) of a
+// sample (any length, like the sample's own direction).
+struct RayDifferential {
+    glm::dvec3 dx{0.0}, dy{0.0};
 };
 
 // The scene prepared for ray casting (world-space triangles in a BVH, materials checked).
 // It copies what it needs from the scene; `environment` must outlive it.
 class Tracer {
   public:
-    static Result<Tracer> create(const Scene& scene, const Frame* environment = nullptr);
+    // `threads` bakes the baked noise materials' fields (0 = hardware_concurrency); the result
+    // does not depend on it.
+    static Result<Tracer> create(const Scene& scene, const Frame* environment = nullptr,
+                                 int threads = 0);
 
     // The camera ray through image position (px, py) of a width x height image (pixel (x, y)
     // has its centre at (x + 0.5, y + 0.5), row 0 at the top); its component along the view
     // direction is 1.
     glm::dvec3 rayDirection(double px, double py, int width, int height) const;
-    Sample trace(double px, double py, int width, int height) const;
+    // With k = samplesPerAxis the sample grid's spacing is 1/k pixel, and the footprint comes
+    // from the ray differentials through (px + 1/k, py) and (px, py + 1/k) (pbrt's method: the
+    // GPU renders a k-times larger image and differentiates per pixel of that image).
+    Sample trace(double px, double py, int width, int height, int samplesPerAxis = 1) const;
+    RayDifferential rayDifferential(double px, double py, int width, int height,
+                                    int samplesPerAxis = 1) const;
     // What the camera sees along `direction` (from the camera position, any length; depth is
-    // in units of its length).
-    Sample traceDirection(const glm::dvec3& direction) const;
+    // in units of its length). Without `differential` the footprint is zero (no octave clamp).
+    Sample traceDirection(const glm::dvec3& direction,
+                          const RayDifferential* differential = nullptr) const;
+    // As traceDirection, with the material's footprint set to `objectFootprint` (object-space
+    // length of one sample step) instead of one from ray differentials.
+    Sample traceWithFootprint(const glm::dvec3& direction, double objectFootprint) const;
+    // The interval of object-space footprints a GPU may use for the sample at (px, py): its
+    // derivatives are finite differences over one sample step within the hit triangle's plane
+    // (helper invocations extrapolate the same triangle), taken forward or backward, and per 2x2
+    // quad possibly from the neighbouring row or column (coarse derivatives, as the CTS allows by
+    // taking the LOD interval over a pixel and its neighbours). Each candidate is
+    // max(|dP/dx|, |dP/dy|); the result is their min and max. Empty for a miss.
+    std::optional<std::pair<double, double>> footprintInterval(double px, double py, int width,
+                                                               int height,
+                                                               int samplesPerAxis) const;
+    const MaterialContext& materialContext() const { return *materialContext_; }
 
   private:
     struct Object {
         std::shared_ptr<const Mesh> mesh;
         glm::dmat4 model{1.0};
-        glm::dmat3 normalMatrix{1.0};  // transpose(inverse(mat3(model)))
+        glm::dmat3 normalMatrix{1.0};   // transpose(inverse(mat3(model)))
+        glm::dmat3 inverseLinear{1.0};  // inverse(mat3(model)): world offsets to object offsets
         size_t material = 0;
     };
 
     Tracer() = default;
+    Sample shade(const glm::dvec3& direction, const RayDifferential* differential,
+                 const double* objectFootprint) const;
     glm::dvec3 background(const glm::dvec3& direction) const;
 
     Camera camera_;
@@ -92,6 +132,7 @@ class Tracer {
     Environment environment_;
     const Frame* environmentImage_ = nullptr;  // set only when the scene uses one
     std::shared_ptr<const Bvh> bvh_;
+    std::shared_ptr<const MaterialContext> materialContext_;
 };
 
 // Latitude-longitude coordinates of a direction: with d = normalize(direction),

@@ -726,20 +726,24 @@ TEST(ReferenceBounds, SpanBothSidesOnlyNearDiscontinuities) {
                 for (int c = 0; c < 3; ++c) {
                     EXPECT_LE(frame->lower[i][c], frame->rgba[i][c]);
                     EXPECT_GE(frame->upper[i][c], frame->rgba[i][c]);
-                    if (uniform) EXPECT_EQ(frame->lower[i][c], frame->upper[i][c]) << x << "," << y;
+                    if (uniform) {
+                        EXPECT_EQ(frame->lower[i][c], frame->upper[i][c]) << x << "," << y;
+                    }
                 }
                 spanning += frame->upper[i].r - frame->lower[i].r > 0.5f;
             }
         // The edges are about 13 pixels apart, so each row has 3 or 4: half a pixel of tolerance
         // catches about one pixel per edge per row, 2^-6 almost none.
-        if (tolerance == 0.5)
+        if (tolerance == 0.5) {
             EXPECT_GT(spanning, 48 * 2);
-        else
+        } else {
             EXPECT_LT(spanning, 48 * 2);
+        }
     }
     Options none;
     none.width = none.height = 8;
     none.positionTolerance = 0.0;
+    none.footprintBounds = false;
     EXPECT_FALSE(render(scene, none)->hasBounds());
 }
 

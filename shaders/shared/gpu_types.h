@@ -29,6 +29,18 @@ TEXMAP_CONST kLightPoint = 1u;
 TEXMAP_CONST kBindingFrame = 0u;        // uniform FrameUniforms
 TEXMAP_CONST kBindingMaterials = 1u;    // storage buffer MaterialParams[]
 TEXMAP_CONST kBindingEnvironment = 2u;  // sampler2D, latitude-longitude environment
+TEXMAP_CONST kBindingNoiseTables = 3u;  // uniform NoiseTablesGpu (scenes with noise materials)
+// Set 1: a baked noise field, sampled (surface pass) or written (bake pass).
+TEXMAP_CONST kBindingBakedField = 0u;
+
+// Specialization constant 0 of the noise family (materials/noise.glsl, marble, wood, mottled):
+// a bit mask.
+TEXMAP_CONST kNoiseQuintic = 1u;  // weight 6t^5-15t^4+10t^3 instead of the lecture's Hermite
+TEXMAP_CONST kNoiseBaked = 2u;    // sample the field baked into a 3D texture
+// MaterialParams.integers.y of the noise family: which fractal sum is the field.
+TEXMAP_CONST kFieldNoise = 0u;
+TEXMAP_CONST kFieldFbm = 1u;
+TEXMAP_CONST kFieldTurbulence = 2u;
 
 // One light, in view space (camera at the origin). Directional: `vector` is the direction the
 // light travels (towards the scene). Point: `vector` is the position. `radiance.rgb` is colour
@@ -61,9 +73,25 @@ struct FrameUniforms {
 struct MaterialParams {
     vec4 colorA;  // linear RGB
     vec4 colorB;  // linear RGB
+    vec4 colorC;  // linear RGB
     vec4 vectorA;
+    vec4 vectorB;
     vec4 scalars;
+    vec4 scalarsB;
+    vec4 bakeOrigin;     // noise family, baked: q-space corner of the baked box
+    vec4 bakeInvExtent;  // noise family, baked: 1 / q-space size of the box
     uvec4 integers;
+};
+
+// The lecture's noise tables (engine/core/noise_tables.h): G as float, P packed four to a uvec4
+// (std140 pads a uint array to 16 bytes per element).
+struct NoiseTablesGpu {
+    vec4 gradients[256];
+    // G[P[n]]: the last two lookups of G[phi(i + phi(j + phi(k)))] folded into one, the same
+    // values from fewer gathers (14 table reads a sample instead of 22).
+    vec4 permutedGradients[256];
+    uvec4 permutation[64];  // P[i] = permutation[i >> 2][i & 3]
+    vec4 turbulenceMean;    // x = mean |n| with Hermite weights, y = with quintic weights
 };
 
 // Per draw, as push constants.

@@ -13,8 +13,10 @@
 #include "core/texture_frame.h"
 #include "core/texture_image.h"
 #include "gpu/device.h"
+#include "gpu/noise_probe.h"
 #include "gpu/renderer.h"
 #include "gpu/shaders.h"
+#include "reference/noise.h"
 #include "reference/reference.h"
 
 namespace {
@@ -32,6 +34,7 @@ const char* kUsage = R"(usage:
   texmap compare ACTUAL EXPECTED [--threshold T] [--diff FILE] [--no-discontinuities]
   texmap explain SCENE [common options]
   texmap devices
+  texmap bench noise [--size WxH] [--device D]   (benchmark; validation off unless --validate)
 common options:
   --device NAME|INDEX   Vulkan device (default: the CPU device, lavapipe, else the first)
   --validate            require VK_LAYER_KHRONOS_validation (default: on when installed)
@@ -284,6 +287,103 @@ int commandExplain(const Args& a) {
     return checkValidation(*gpu->context);
 }
 
+// texmap bench noise: samples/s of the lecture's noise on the CPU reference (one thread, all
+// threads) and in compute shaders (per-sample evaluation in several shapes, and the baked
+// strategy's trilinear lookup), side by side in one run on the same grid.
+int commandBenchNoise(Args a) {
+    if (a.validate == -1) a.validate = 0;  // the layer's overhead is not part of the figure
+    if (a.width == 1280 && a.height == 720) a.width = a.height = 2048;
+    auto gpu = openGpu(a);
+    if (!gpu) return fail(gpu.error().message);
+    printDevice(*gpu->context);
+    const char* lpThreads = std::getenv("LP_NUM_THREADS");
+    const unsigned cpuThreads = std::max(1u, std::thread::hardware_concurrency());
+    std::printf(
+        "grid %dx%d at spacing 1/64 (q up to %.0f), z = 0.37; LP_NUM_THREADS=%s; CPU threads "
+        "%u\n\n",
+        a.width, a.height, a.width / 64.0, lpThreads ? lpThreads : "(unset: all cores)",
+        cpuThreads);
+    const double spacing = 1.0 / 64.0, z = 0.37;
+    const NoiseTables tables = makeNoiseTables(0);
+    std::vector<float> cpuValues(size_t(a.width) * a.height);
+    auto timeCpu = [&](int threads) {
+        double best = 1e30;
+        for (int r = 0; r < 3; ++r) {
+            const auto start = Clock::now();
+            reference::perlinNoiseGrid(tables, reference::NoiseWeight::Hermite, a.width, a.height,
+                                       z, spacing, cpuValues.data(), threads);
+            best = std::min(best, elapsedMs(start));
+        }
+        return best;
+    };
+    const double cpu1 = timeCpu(1), cpuAll = timeCpu(int(cpuThreads));
+    const double samples = double(a.width) * a.height;
+    const double base = samples / (cpu1 * 1e-3);
+    std::printf("%-52s %10s %12s %8s %10s\n", "variant", "time ms", "Msamples/s", "x 1-thr",
+                "cold ms");
+    std::printf("%-52s %10.2f %12.1f %8.2f %10s\n", "CPU reference (double), 1 thread", cpu1,
+                base / 1e6, 1.0, "-");
+    std::printf("%-52s %10.2f %12.1f %8.2f %10s\n",
+                ("CPU reference (double), " + std::to_string(cpuThreads) + " threads").c_str(),
+                cpuAll, samples / (cpuAll * 1e-3) / 1e6, cpu1 / cpuAll, "-");
+    struct Variant {
+        const char* name;
+        NoiseProbeOptions options;
+        bool baked;
+    };
+    auto options = [](bool quintic, bool ssbo, bool shared, bool unfolded, uint32_t gx,
+                      uint32_t gy) {
+        NoiseProbeOptions o;
+        o.quintic = quintic;
+        o.tablesInStorageBuffer = ssbo;
+        o.tablesInSharedMemory = shared;
+        o.unfolded = unfolded;
+        o.groupX = gx;
+        o.groupY = gy;
+        return o;
+    };
+    const Variant variants[] = {
+        {"GPU, Hermite, as taught: G[P[.]] 2 lookups, UBO, 64x1",
+         options(false, false, false, true, 64, 1), false},
+        {"GPU, Hermite, folded G[P[.]] table, UBO, 64x1",
+         options(false, false, false, false, 64, 1), false},
+        {"GPU, Hermite, folded, UBO, group 8x8", options(false, false, false, false, 8, 8), false},
+        {"GPU, Hermite, folded, UBO, group 256x1", options(false, false, false, false, 256, 1),
+         false},
+        {"GPU, Hermite, folded, SSBO, 64x1", options(false, true, false, false, 64, 1), false},
+        {"GPU, Hermite, folded, shared memory, 64x1", options(false, false, true, false, 64, 1),
+         false},
+        {"GPU, Hermite, folded, shared memory, 256x1", options(false, false, true, false, 256, 1),
+         false},
+        {"GPU, quintic, folded, UBO, 64x1", options(true, false, false, false, 64, 1), false},
+        {"GPU baked: trilinear lookup of a 64^3 R32F texture",
+         options(false, false, false, false, 64, 1), true},
+    };
+    for (const Variant& v : variants) {
+        auto probe = NoiseProbe::create(*gpu->context, *gpu->compiler, v.options);
+        if (!probe) return fail(probe.error().message);
+        GridTiming cold;
+        std::vector<float> values;
+        auto t = (*probe)->timeGrid(a.width, a.height, spacing, z, v.baked, 5, &cold, &values);
+        if (!t) return fail(t.error().message);
+        double rms = 0;
+        if (!v.baked && !v.options.quintic) {
+            for (size_t i = 0; i < values.size(); ++i)
+                rms += double(values[i] - cpuValues[i]) * (values[i] - cpuValues[i]);
+            rms = std::sqrt(rms / double(values.size()));
+        }
+        std::printf("%-52s %10.2f %12.1f %8.2f %10.2f%s\n", v.name, t->ms,
+                    t->samplesPerSecond / 1e6, t->samplesPerSecond / base, cold.ms,
+                    (!v.baked && !v.options.quintic)
+                        ? ("   rms vs CPU " + std::to_string(rms)).c_str()
+                        : "");
+    }
+    std::printf(
+        "\n(GPU time: timestamps around one dispatch, best of 5 after a cold run; CPU: best of 3 "
+        "wall times; 'cold' includes lavapipe's JIT)\n");
+    return checkValidation(*gpu->context);
+}
+
 int commandDevices() {
     auto devices = listPhysicalDevices();
     if (!devices) return fail(devices.error().message);
@@ -309,5 +409,11 @@ int main(int argc, char** argv) {
     if (command == "compare") return commandCompare(*args);
     if (command == "explain") return commandExplain(*args);
     if (command == "devices") return commandDevices();
+    if (command == "bench") {
+        if (args->positional.size() != 1 || args->positional[0] != "noise")
+            return fail("bench takes one benchmark name: noise\n" + std::string(kUsage),
+                        kExitUsage);
+        return commandBenchNoise(*args);
+    }
     return fail("unknown command \"" + command + "\"\n" + kUsage, kExitUsage);
 }

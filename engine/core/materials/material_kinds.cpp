@@ -1,5 +1,6 @@
 // The list of material kinds. A new kind adds its file in this folder and one line here.
 #include "../material_kind.h"
+#include "noise_family.h"
 #include "stripes.h"
 #include "tiles.h"
 
@@ -8,7 +9,11 @@ namespace texmap {
 std::vector<const MaterialKind*> allMaterialKinds() {
     static const StripesKind stripes;
     static const TilesKind tiles;
-    return {&stripes, &tiles};
+    static const NoiseFamilyKind noise(NoiseFamilyKind::Family::Noise);
+    static const NoiseFamilyKind marble(NoiseFamilyKind::Family::Marble);
+    static const NoiseFamilyKind wood(NoiseFamilyKind::Family::Wood);
+    static const NoiseFamilyKind mottled(NoiseFamilyKind::Family::Mottled);
+    return {&stripes, &tiles, &noise, &marble, &wood, &mottled};
 }
 
 const MaterialKind* findMaterialKind(std::string_view name) {

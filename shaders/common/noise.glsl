@@ -1,0 +1,119 @@
+// The lecture's Perlin noise on the GPU, from the tables made on the CPU from the scene's seed
+// (engine/core/noise_tables.h; uploaded as NoiseTablesGpu):
+//   phi(i) = P[i mod 256],  Gamma_ijk = G[phi(i + phi(j + phi(k)))],
+//   n(x,y,z) = sum over the 8 corners (i,j,k) of the cell of
+//              omega(x-i) omega(y-j) omega(z-k) (Gamma_ijk . (x-i, y-j, z-k)),
+//   omega(t) = 2|t|^3 - 3|t|^2 + 1 (Hermite, the lecture) or 1 - (6|t|^5 - 15|t|^4 + 10|t|^3)
+//   (quintic, Perlin 2002), for |t| < 1.
+// Needs MATERIAL_VARIANT (specialization constant 0) declared before it is included.
+#ifndef TEXMAP_NOISE_GLSL
+#define TEXMAP_NOISE_GLSL
+
+#include "../shared/gpu_types.h"
+
+#ifdef TEXMAP_NOISE_TABLES_SSBO
+// Benchmark variant (texmap bench noise): the same tables in a storage buffer.
+layout(std430, set = 0, binding = kBindingNoiseTables) readonly buffer NoiseTablesBlock {
+    NoiseTablesGpu noiseTables;
+};
+#else
+layout(std140, set = 0, binding = kBindingNoiseTables) uniform NoiseTablesBlock {
+    NoiseTablesGpu noiseTables;
+};
+#endif
+
+#ifdef TEXMAP_NOISE_TABLES_SHARED
+// Benchmark variant for compute passes: each workgroup copies the tables into shared memory
+// first (loadNoiseTablesToShared, then a barrier), and the lookups read that copy.
+shared uint sharedPermutation[256];
+shared vec4 sharedPermutedGradients[256];
+void loadNoiseTablesToShared() {
+    uint count = gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z;
+    for (uint i = gl_LocalInvocationIndex; i < 256u; i += count) {
+        sharedPermutation[i] = noiseTables.permutation[i >> 2][i & 3u];
+        sharedPermutedGradients[i] = noiseTables.permutedGradients[i];
+    }
+    barrier();
+}
+#define TEXMAP_PERMUTATION(j) sharedPermutation[j]
+#define TEXMAP_PERMUTED_GRADIENT(j) sharedPermutedGradients[j]
+#else
+#define TEXMAP_PERMUTATION(j) noiseTables.permutation[(j) >> 2][(j) & 3]
+#define TEXMAP_PERMUTED_GRADIENT(j) noiseTables.permutedGradients[j]
+#endif
+
+// i mod 256 for negative i too: two's complement & 255 is the floor modulo.
+int noisePhi(int i) {
+    int j = i & 255;
+    return int(TEXMAP_PERMUTATION(j));
+}
+
+// omega(t) for t in [0, 1] (the caller passes |t|; within a cell |t| <= 1 always).
+float noiseWeight(float t) {
+    if ((MATERIAL_VARIANT & kNoiseQuintic) != 0u) return 1.0 - t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
+    return 1.0 + t * t * (2.0 * t - 3.0);
+}
+
+float perlinNoise(vec3 q) {
+    // NaN or Inf: 0, as the CPU reference. mod(q, 256) keeps the float->int conversion defined for
+    // any finite input (|q| > 2^31 would not be), and changes nothing: the hash has period 256.
+    if (any(isnan(q)) || any(isinf(q))) return 0.0;
+    q = mod(q, 256.0);
+    vec3 cell = floor(q);
+    vec3 f = q - cell;
+    ivec3 c = ivec3(cell);
+    // Per-axis weights of the two corners: omega(f) and omega(1 - f) (omega is even).
+    vec3 w0 = vec3(noiseWeight(f.x), noiseWeight(f.y), noiseWeight(f.z));
+    vec3 w1 = vec3(noiseWeight(1.0 - f.x), noiseWeight(1.0 - f.y), noiseWeight(1.0 - f.z));
+    float sum = 0.0;
+    for (int dk = 0; dk < 2; ++dk) {
+        int pk = noisePhi(c.z + dk);
+        float wz = dk == 0 ? w0.z : w1.z;
+        for (int dj = 0; dj < 2; ++dj) {
+            int pjk = noisePhi(c.y + dj + pk);
+            float wyz = (dj == 0 ? w0.y : w1.y) * wz;
+            for (int di = 0; di < 2; ++di) {
+#ifdef TEXMAP_NOISE_UNFOLDED
+                vec3 g = noiseTables.gradients[noisePhi(c.x + di + pjk)].xyz;
+#else
+                vec3 g = TEXMAP_PERMUTED_GRADIENT((c.x + di + pjk) & 255).xyz;  // = G[phi(...)]
+#endif
+                vec3 d = f - vec3(di, dj, dk);
+                sum += (di == 0 ? w0.x : w1.x) * wyz * dot(g, d);
+            }
+        }
+    }
+    return sum;
+}
+
+// Octave fade for the footprint clamp (engine/reference/noise.h has the rule): octave o of
+// frequency lacunarity^o is kept while lacunarity^o * footprint <= 1/2; the last one fades with
+// s(x) = x^2 (3 - 2x) so the sum is continuous in the footprint.
+float octaveFade(float representable, int octave) {
+    float e = representable - float(octave);
+    if (e >= 1.0) return 1.0;
+    if (e <= 0.0) return 0.0;
+    return e * e * (3.0 - 2.0 * e);
+}
+
+float representableOctaves(int octaves, float lacunarity, float footprint) {
+    if (!(footprint > 0.0)) return float(octaves);
+    return clamp(log2(0.5 / footprint) / log2(lacunarity), 0.0, float(octaves));
+}
+
+// fbm: sum gain^o n(lacunarity^o q) fade_o; turbulence: sum gain^o (|n| fade_o + (1-fade_o) mean).
+float fractalSum(vec3 q, int octaves, float lacunarity, float gain, float footprint, bool turbulence,
+                 float turbulenceMean) {
+    float limit = representableOctaves(octaves, lacunarity, footprint);
+    float sum = 0.0, amplitude = 1.0, frequency = 1.0;
+    for (int o = 0; o < octaves; ++o) {
+        float fade = octaveFade(limit, o);
+        float n = fade > 0.0 ? perlinNoise(frequency * q) : 0.0;
+        sum += amplitude * (turbulence ? abs(n) * fade + (1.0 - fade) * turbulenceMean : n * fade);
+        amplitude *= gain;
+        frequency *= lacunarity;
+    }
+    return sum;
+}
+
+#endif
