@@ -119,7 +119,8 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     for (int i = 0; i < NoiseTables::kSize; ++i) {
         g.gradients[i] = glm::vec4(glm::vec3(tables.gradients[i]), 0.0f);
         g.permutedGradients[i] =
-            glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]), 0.0f);
+            glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]),
+                      float(tables.permutation[i]));
         g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
     }
     TEXMAP_TRY_ASSIGN(p.tables, createBufferWithData(ctx, &g, sizeof g,
@@ -186,6 +187,7 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     if (options.tablesInStorageBuffer) defines["TEXMAP_NOISE_TABLES_SSBO"] = "1";
     if (options.tablesInSharedMemory) defines["TEXMAP_NOISE_TABLES_SHARED"] = "1";
     if (options.unfolded) defines["TEXMAP_NOISE_UNFOLDED"] = "1";
+    if (options.unfolded || options.unpacked) defines["TEXMAP_NOISE_UNPACKED"] = "1";
     TEXMAP_TRY_ASSIGN(
         CompiledShader shader,
         compiler.compile({"noise_probe.comp.glsl", ShaderStage::Compute, defines, {}}));

@@ -19,6 +19,7 @@ struct NoiseProbeOptions {
     bool tablesInStorageBuffer = false;  // benchmark variant; default: a uniform buffer
     bool tablesInSharedMemory = false;   // benchmark variant: copied per workgroup
     bool unfolded = false;               // G[P[.]] as two lookups, literally as taught
+    bool unpacked = false;               // P in its own array instead of the folded table's w
     uint32_t groupX = 64, groupY = 1;    // workgroup shape
 };
 

@@ -232,7 +232,8 @@ struct Renderer::Impl {
         for (int i = 0; i < NoiseTables::kSize; ++i) {
             g.gradients[i] = glm::vec4(glm::vec3(tables.gradients[i]), 0.0f);
             g.permutedGradients[i] =
-                glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]), 0.0f);
+                glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]),
+                          float(tables.permutation[i]));
             g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
         }
         g.turbulenceMean =

@@ -85,7 +85,9 @@ double familyField(const MaterialDesc& m, const SurfaceHit& hit, const MaterialI
         return in.baked->sample(scale * hit.objectPoint + gpuNoiseOffset(m));
     }
     if (!in.noise) return kNaN;
-    const double footprint = scale * std::max(glm::length(hit.dPdx), glm::length(hit.dPdy));
+    // "antialias": false keeps every octave (the footprint clamp off), for the aliasing test.
+    const double clamp = m.option("antialias") == "true" ? 1.0 : 0.0;
+    const double footprint = clamp * scale * std::max(glm::length(hit.dPdx), glm::length(hit.dPdy));
     return noiseField(m, *in.noise, scale * hit.objectPoint + m.vector("offset"), footprint);
 }
 
@@ -102,12 +104,28 @@ MaterialValue noiseEvaluate(const MaterialDesc& m, const SurfaceHit& hit,
 MaterialValue marbleEvaluate(const MaterialDesc& m, const SurfaceHit& hit,
                              const MaterialInputs& in) {
     const double f = familyField(m, hit, in);
-    const double v = std::sin(m.scalar("frequency") * glm::dot(hit.objectPoint, m.vector("axis")) +
-                              m.scalar("amplitude") * f);
-    const double t = 0.5 * (1.0 + v);
-    const glm::dvec3 c0 = m.vector("color0"), c1 = m.vector("color1");
-    if (m.scalar("colorCount") != 3.0) return {blend(c0, c1, t), 0};
-    return {t <= 0.5 ? blend(c0, c1, 2.0 * t) : blend(c1, m.vector("color2"), 2.0 * t - 1.0), 0};
+    const double t =
+        0.5 * (1.0 + std::sin(m.scalar("frequency") * glm::dot(hit.objectPoint, m.vector("axis")) +
+                              m.scalar("amplitude") * f));
+    const glm::dvec3 c0 = m.vector("color0"), c1 = m.vector("color1"), c2 = m.vector("color2");
+    const bool three = m.scalar("colorCount") == 3.0;
+    const glm::dvec3 ramp = !three     ? blend(c0, c1, t)
+                            : t <= 0.5 ? blend(c0, c1, 2.0 * t)
+                                       : blend(c1, c2, 2.0 * t - 1.0);
+    // Above Nyquist the stripes fade to the ramp's mean colour over a uniformly distributed phase
+    // phi: t = (1 + sin phi)/2, so P(t < 1/2) = 1/2, E[2t | t < 1/2] = 1 - 2/pi and
+    // E[2t - 1 | t >= 1/2] = 2/pi, giving c0/pi + (1 - 2/pi) c1 + c2/pi (two colours: the
+    // midpoint). With the object-space footprint w = max(|dP/dx|, |dP/dy|) (0 with "antialias":
+    // false) and x = frequency w, the stripes keep full contrast below pi/2 and none above pi, with
+    // s(u) = u^2 (3 - 2u) between.
+    const double pi = std::numbers::pi;
+    const glm::dvec3 mean = !three ? 0.5 * (c0 + c1) : (c0 + c2) / pi + (1.0 - 2.0 / pi) * c1;
+    const double antialias = m.option("antialias") == "true" ? 1.0 : 0.0;
+    const double w = antialias * std::max(glm::length(hit.dPdx), glm::length(hit.dPdy));
+    const double x = m.scalar("frequency") * w;
+    const double u = std::isnan(x) ? 1.0 : std::clamp((x - pi / 2) / (pi / 2), 0.0, 1.0);
+    const double contrast = 1.0 - u * u * (3.0 - 2.0 * u);
+    return {mean + contrast * (ramp - mean), 0};
 }
 
 // wood: r = |p - dot(p, axis) axis|, x = frequency r + amplitude f, t = fract(x) = x - floor(x),
@@ -173,7 +191,8 @@ MaterialEvaluator noiseFamilyEvaluator(
     e.options = {{"field", {"noise", "fbm", "turbulence"}},
                  {"weight", {"hermite", "quintic"}},
                  {"strategy", {"per-fragment", "baked"}},
-                 {"rebase", {"true", "false"}}};
+                 {"rebase", {"true", "false"}},
+                 {"antialias", {"true", "false"}}};
     e.evaluate = evaluate;
     e.usesNoise = true;
     e.validate = validateNoiseFamily;

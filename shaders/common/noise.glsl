@@ -37,8 +37,14 @@ void loadNoiseTablesToShared() {
 }
 #define TEXMAP_PERMUTATION(j) sharedPermutation[j]
 #define TEXMAP_PERMUTED_GRADIENT(j) sharedPermutedGradients[j]
-#else
+#elif defined(TEXMAP_NOISE_UNPACKED)
+// Benchmark variant: P read from its own packed array (four entries to a uvec4).
 #define TEXMAP_PERMUTATION(j) noiseTables.permutation[(j) >> 2][(j) & 3]
+#define TEXMAP_PERMUTED_GRADIENT(j) noiseTables.permutedGradients[j]
+#else
+// Default: P[n] rides in the w of the folded table's entry n (as an exact small float), so both
+// lookups read one 4 KiB table, a single gather each.
+#define TEXMAP_PERMUTATION(j) uint(noiseTables.permutedGradients[j].w)
 #define TEXMAP_PERMUTED_GRADIENT(j) noiseTables.permutedGradients[j]
 #endif
 
@@ -50,15 +56,17 @@ int noisePhi(int i) {
 
 // omega(t) for t in [0, 1] (the caller passes |t|; within a cell |t| <= 1 always).
 float noiseWeight(float t) {
-    if ((MATERIAL_VARIANT & kNoiseQuintic) != 0u) return 1.0 - t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
-    return 1.0 + t * t * (2.0 * t - 3.0);
+    // A select on the specialization constant (no branch), so the driver folds it per variant.
+    bool quintic = (MATERIAL_VARIANT & kNoiseQuintic) != 0u;
+    return quintic ? 1.0 - t * t * t * (t * (t * 6.0 - 15.0) + 10.0) : 1.0 + t * t * (2.0 * t - 3.0);
 }
 
 float perlinNoise(vec3 q) {
     // NaN or Inf: 0, as the CPU reference. mod(q, 256) keeps the float->int conversion defined for
     // any finite input (|q| > 2^31 would not be), and changes nothing: the hash has period 256.
-    if (any(isnan(q)) || any(isinf(q))) return 0.0;
-    q = mod(q, 256.0);
+    // Branch-free (a select, not an early return), which lavapipe vectorises better.
+    bool bad = any(isnan(q)) || any(isinf(q));
+    q = bad ? vec3(0.0) : mod(q, 256.0);
     vec3 cell = floor(q);
     vec3 f = q - cell;
     ivec3 c = ivec3(cell);
@@ -83,7 +91,7 @@ float perlinNoise(vec3 q) {
             }
         }
     }
-    return sum;
+    return bad ? 0.0 : sum;
 }
 
 // Octave fade for the footprint clamp (engine/reference/noise.h has the rule): octave o of

@@ -2,7 +2,8 @@
 // engine/core/materials/noise_family.h). MaterialParams slots:
 //   colorA, colorB, colorC (w = colour count), vectorA = (axis, frequency),
 //   vectorB = (offset reduced mod 256 on the host, amplitude),
-//   scalars = (scale, lacunarity, gain, threshold), scalarsB = (softness, mean |n| for this weight),
+//   scalars = (scale, lacunarity, gain, threshold),
+//   scalarsB = (softness, mean |n| for this weight, 1 = antialias / 0 = octave clamp off),
 //   bakeOrigin / bakeInvExtent = the baked box in q space, integers = (octaves, field kind).
 #ifndef TEXMAP_NOISE_MATERIAL_GLSL
 #define TEXMAP_NOISE_MATERIAL_GLSL
@@ -31,8 +32,9 @@ float noiseField(MaterialParams m, SurfacePoint s) {
     vec3 uvw = (q - m.bakeOrigin.xyz) * m.bakeInvExtent.xyz;
     return textureLod(bakedField, uvw, 0.0).r;
 #endif
-    // Footprint of one pixel in q: the larger of the two screen-space steps.
-    float footprint = m.scalars.x * max(length(s.dPdx), length(s.dPdy));
+    // Footprint of one pixel in q: the larger of the two screen-space steps (scalarsB.z = 0 turns
+    // the octave clamp off: "antialias": false).
+    float footprint = m.scalarsB.z * m.scalars.x * max(length(s.dPdx), length(s.dPdy));
     return noiseFieldAt(m, q, footprint);
 }
 #endif

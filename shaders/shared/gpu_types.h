@@ -87,8 +87,8 @@ struct MaterialParams {
 // (std140 pads a uint array to 16 bytes per element).
 struct NoiseTablesGpu {
     vec4 gradients[256];
-    // G[P[n]]: the last two lookups of G[phi(i + phi(j + phi(k)))] folded into one, the same
-    // values from fewer gathers (14 table reads a sample instead of 22).
+    // xyz = G[P[n]]: the last two lookups of G[phi(i + phi(j + phi(k)))] folded into one, the
+    // same values from fewer gathers (14 table reads a sample instead of 22); w = P[n] as a float.
     vec4 permutedGradients[256];
     uvec4 permutation[64];  // P[i] = permutation[i >> 2][i & 3]
     vec4 turbulenceMean;    // x = mean |n| with Hermite weights, y = with quintic weights

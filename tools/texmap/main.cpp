@@ -287,6 +287,12 @@ int commandExplain(const Args& a) {
     return checkValidation(*gpu->context);
 }
 
+std::string formatNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2g", v);
+    return buf;
+}
+
 // texmap bench noise: samples/s of the lecture's noise on the CPU reference (one thread, all
 // threads) and in compute shaders (per-sample evaluation in several shapes, and the baked
 // strategy's trilinear lookup), side by side in one run on the same grid.
@@ -331,33 +337,34 @@ int commandBenchNoise(Args a) {
         NoiseProbeOptions options;
         bool baked;
     };
-    auto options = [](bool quintic, bool ssbo, bool shared, bool unfolded, uint32_t gx,
-                      uint32_t gy) {
+    struct Shape {
+        bool quintic = false, ssbo = false, shared = false, unfolded = false, unpacked = false;
+        uint32_t gx = 64, gy = 1;
+    };
+    auto options = [](Shape shape) {
         NoiseProbeOptions o;
-        o.quintic = quintic;
-        o.tablesInStorageBuffer = ssbo;
-        o.tablesInSharedMemory = shared;
-        o.unfolded = unfolded;
-        o.groupX = gx;
-        o.groupY = gy;
+        o.quintic = shape.quintic;
+        o.tablesInStorageBuffer = shape.ssbo;
+        o.tablesInSharedMemory = shape.shared;
+        o.unfolded = shape.unfolded;
+        o.unpacked = shape.unpacked;
+        o.groupX = shape.gx;
+        o.groupY = shape.gy;
         return o;
     };
     const Variant variants[] = {
-        {"GPU, Hermite, as taught: G[P[.]] 2 lookups, UBO, 64x1",
-         options(false, false, false, true, 64, 1), false},
-        {"GPU, Hermite, folded G[P[.]] table, UBO, 64x1",
-         options(false, false, false, false, 64, 1), false},
-        {"GPU, Hermite, folded, UBO, group 8x8", options(false, false, false, false, 8, 8), false},
-        {"GPU, Hermite, folded, UBO, group 256x1", options(false, false, false, false, 256, 1),
+        {"GPU, Hermite, as taught: G[P[.]], P array, UBO, 64x1", options({.unfolded = true}),
          false},
-        {"GPU, Hermite, folded, SSBO, 64x1", options(false, true, false, false, 64, 1), false},
-        {"GPU, Hermite, folded, shared memory, 64x1", options(false, false, true, false, 64, 1),
+        {"GPU, Hermite, folded G[P[.]], P array, UBO, 64x1", options({.unpacked = true}), false},
+        {"GPU, Hermite, folded, P in table w, UBO, 64x1 (default)", options({}), false},
+        {"GPU, Hermite, default, group 8x8", options({.gx = 8, .gy = 8}), false},
+        {"GPU, Hermite, default, group 256x1", options({.gx = 256}), false},
+        {"GPU, Hermite, default, tables in SSBO", options({.ssbo = true}), false},
+        {"GPU, Hermite, default, shared memory, 64x1", options({.shared = true}), false},
+        {"GPU, Hermite, default, shared memory, 256x1", options({.shared = true, .gx = 256}),
          false},
-        {"GPU, Hermite, folded, shared memory, 256x1", options(false, false, true, false, 256, 1),
-         false},
-        {"GPU, quintic, folded, UBO, 64x1", options(true, false, false, false, 64, 1), false},
-        {"GPU baked: trilinear lookup of a 64^3 R32F texture",
-         options(false, false, false, false, 64, 1), true},
+        {"GPU, quintic, default", options({.quintic = true}), false},
+        {"GPU baked: trilinear lookup of a 64^3 R32F texture", options({}), true},
     };
     for (const Variant& v : variants) {
         auto probe = NoiseProbe::create(*gpu->context, *gpu->compiler, v.options);
@@ -372,11 +379,10 @@ int commandBenchNoise(Args a) {
                 rms += double(values[i] - cpuValues[i]) * (values[i] - cpuValues[i]);
             rms = std::sqrt(rms / double(values.size()));
         }
-        std::printf("%-52s %10.2f %12.1f %8.2f %10.2f%s\n", v.name, t->ms,
-                    t->samplesPerSecond / 1e6, t->samplesPerSecond / base, cold.ms,
-                    (!v.baked && !v.options.quintic)
-                        ? ("   rms vs CPU " + std::to_string(rms)).c_str()
-                        : "");
+        std::printf(
+            "%-52s %10.2f %12.1f %8.2f %10.2f%s\n", v.name, t->ms, t->samplesPerSecond / 1e6,
+            t->samplesPerSecond / base, cold.ms,
+            (!v.baked && !v.options.quintic) ? ("   rms vs CPU " + formatNumber(rms)).c_str() : "");
     }
     std::printf(
         "\n(GPU time: timestamps around one dispatch, best of 5 after a cold run; CPU: best of 3 "

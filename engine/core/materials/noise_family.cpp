@@ -47,9 +47,9 @@ std::string_view NoiseFamilyKind::name() const {
 Result<MaterialDesc> NoiseFamilyKind::parse(const JsonReader& r) const {
     const bool noise = family_ == Family::Noise, marble = family_ == Family::Marble,
                wood = family_ == Family::Wood, mottled = family_ == Family::Mottled;
-    std::vector<const char*> keys = {"kind",     "colors",     "scale",         "offset",
-                                     "octaves",  "lacunarity", "gain",          "weight",
-                                     "strategy", "rebase",     "bakeResolution"};
+    std::vector<const char*> keys = {"kind",     "colors",     "scale",     "offset",
+                                     "octaves",  "lacunarity", "gain",      "weight",
+                                     "strategy", "rebase",     "antialias", "bakeResolution"};
     if (noise || mottled) keys.push_back("field");
     if (marble || wood) keys.insert(keys.end(), {"axis", "frequency", "amplitude"});
     if (mottled) keys.insert(keys.end(), {"threshold", "softness"});
@@ -100,6 +100,9 @@ Result<MaterialDesc> NoiseFamilyKind::parse(const JsonReader& r) const {
     bool rebase;
     TEXMAP_TRY_ASSIGN(rebase, r.boolean("rebase", true));
     m.options["rebase"] = rebase ? "true" : "false";
+    bool antialias;
+    TEXMAP_TRY_ASSIGN(antialias, r.boolean("antialias", true));
+    m.options["antialias"] = antialias ? "true" : "false";
     int resolution;
     TEXMAP_TRY_ASSIGN(resolution, r.integer("bakeResolution", 64, 2, 512));
     m.scalars["bakeResolution"] = resolution;
@@ -142,7 +145,7 @@ gpu::MaterialParams NoiseFamilyKind::pack(const MaterialDesc& m) const {
     p.scalarsB = gpu::vec4(
         mottled ? float(m.scalar("softness")) : 0.0f,
         float(m.option("weight") == "quintic" ? kTurbulenceMeanQuintic : kTurbulenceMeanHermite),
-        0.0f, 0.0f);
+        m.option("antialias") == "true" ? 1.0f : 0.0f, 0.0f);
     const std::string& field = m.option("field");
     p.integers = gpu::uvec4(uint32_t(m.scalar("octaves")),
                             field == "noise" ? gpu::kFieldNoise
