@@ -5,6 +5,7 @@
 //   PROBE_GRID == 1: values[y * nx + x] = n(x * spacing, y * spacing, z) with (nx, spacing, z) from
 //                    the push constants
 //   PROBE_GRID == 2: as 1, but a trilinear lookup of `baked` (the baked strategy's cost)
+//   PROBE_GRID == 3: as 1, but only q.x + q.y is stored (the dispatch-and-store floor)
 layout(constant_id = 0) const uint MATERIAL_VARIANT = 0u;
 layout(constant_id = 1) const uint PROBE_GRID = 0u;
 layout(local_size_x_id = 2, local_size_y_id = 3, local_size_z = 1) in;
@@ -37,6 +38,8 @@ void main() {
     uvec2 xy = gl_GlobalInvocationID.xy;
     if (xy.x >= probe.size.x || xy.y >= probe.size.y) return;
     vec3 q = vec3(vec2(xy) * probe.params.x, probe.params.y);
-    float v = PROBE_GRID == 1u ? perlinNoise(q) : textureLod(baked, q * (1.0 / 64.0), 0.0).r;
+    float v = PROBE_GRID == 1u   ? perlinNoise(q)
+              : PROBE_GRID == 2u ? textureLod(baked, q * (1.0 / 64.0), 0.0).r
+                                 : q.x + q.y;
     values[xy.y * probe.size.x + xy.x] = v;
 }

@@ -28,12 +28,14 @@ struct NoiseProbe::Impl {
     Buffer points;
     Buffer values;
     Image baked;
+    Image permutationTexture, gradientTexture;
     UniqueSampler sampler;
+    UniqueSampler nearest;  // for the table textures (R32_UINT has no linear filtering)
     UniqueDescriptorSetLayout setLayout;
     UniquePipelineLayout layout;
     UniqueDescriptorPool pool;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    UniquePipeline pointPipeline, gridPipeline, bakedPipeline;
+    UniquePipeline pointPipeline, gridPipeline, bakedPipeline, storePipeline;
     UniqueQueryPool queries;
     size_t pointCapacity = 0, valueCapacity = 0;
 
@@ -54,7 +56,10 @@ struct NoiseProbe::Impl {
                                            {values.buffer, 0, VK_WHOLE_SIZE},
                                            {tables.buffer, 0, VK_WHOLE_SIZE}};
         VkDescriptorImageInfo image{sampler, baked.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet writes[4] = {};
+        VkDescriptorImageInfo tableImages[2] = {
+            {nearest, permutationTexture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+            {nearest, gradientTexture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
+        VkWriteDescriptorSet writes[6] = {};
         const uint32_t bindings[3] = {0, 1, gpu::kBindingNoiseTables};
         for (int i = 0; i < 3; ++i) {
             writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -72,7 +77,12 @@ struct NoiseProbe::Impl {
         writes[3].descriptorCount = 1;
         writes[3].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         writes[3].pImageInfo = &image;
-        vkUpdateDescriptorSets(ctx.device(), 4, writes, 0, nullptr);
+        for (int i = 0; i < 2; ++i) {
+            writes[4 + i] = writes[3];
+            writes[4 + i].dstBinding = uint32_t(4 + i);
+            writes[4 + i].pImageInfo = &tableImages[i];
+        }
+        vkUpdateDescriptorSets(ctx.device(), 6, writes, 0, nullptr);
         return Ok{};
     }
 
@@ -122,6 +132,7 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
             glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]),
                       float(tables.permutation[i]));
         g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
+        g.permutationWide[i] = glm::uvec4(uint32_t(tables.permutation[i]), 0, 0, 0);
     }
     TEXMAP_TRY_ASSIGN(p.tables, createBufferWithData(ctx, &g, sizeof g,
                                                      options.tablesInStorageBuffer
@@ -136,6 +147,27 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
                    1,
                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
     TEXMAP_TRY_ASSIGN(p.baked, createImage(ctx, desc));
+    // The tables as 256x1 textures too (the texture-path benchmark variant reads them).
+    std::vector<uint32_t> permutation(256);
+    std::vector<glm::vec4> folded(256);
+    for (int i = 0; i < 256; ++i) {
+        permutation[i] = uint32_t(tables.permutation[i]);
+        folded[i] = g.permutedGradients[i];
+    }
+    ImageDesc tableDesc{"noise permutation texture",
+                        ImageKind::Image2D,
+                        VK_FORMAT_R32_UINT,
+                        256,
+                        1,
+                        1,
+                        1,
+                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+    TEXMAP_TRY_ASSIGN(p.permutationTexture, createImage(ctx, tableDesc));
+    TEXMAP_TRY(uploadImage(ctx, p.permutationTexture, permutation.data(), permutation.size() * 4));
+    tableDesc.name = "noise gradient texture";
+    tableDesc.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    TEXMAP_TRY_ASSIGN(p.gradientTexture, createImage(ctx, tableDesc));
+    TEXMAP_TRY(uploadImage(ctx, p.gradientTexture, folded.data(), folded.size() * 16));
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_LINEAR;
     samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW =
@@ -143,17 +175,22 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     VkSampler sampler = VK_NULL_HANDLE;
     TEXMAP_VK(vkCreateSampler(ctx.device(), &samplerInfo, nullptr, &sampler));
     p.sampler = UniqueSampler(ctx.device(), sampler);
+    samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_NEAREST;
+    TEXMAP_VK(vkCreateSampler(ctx.device(), &samplerInfo, nullptr, &sampler));
+    p.nearest = UniqueSampler(ctx.device(), sampler);
 
     const VkDescriptorType tableType = options.tablesInStorageBuffer
                                            ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
                                            : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    const VkDescriptorSetLayoutBinding bindings[4] = {
+    const VkDescriptorSetLayoutBinding bindings[6] = {
         {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-        {gpu::kBindingNoiseTables, tableType, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+        {gpu::kBindingNoiseTables, tableType, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
     VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    layoutInfo.bindingCount = 4;
+    layoutInfo.bindingCount = 6;
     layoutInfo.pBindings = bindings;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     TEXMAP_VK(vkCreateDescriptorSetLayout(ctx.device(), &layoutInfo, nullptr, &setLayout));
@@ -169,7 +206,7 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     p.layout = UniquePipelineLayout(ctx.device(), layout);
     const VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
                                            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
+                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 3;
@@ -187,7 +224,9 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     if (options.tablesInStorageBuffer) defines["TEXMAP_NOISE_TABLES_SSBO"] = "1";
     if (options.tablesInSharedMemory) defines["TEXMAP_NOISE_TABLES_SHARED"] = "1";
     if (options.unfolded) defines["TEXMAP_NOISE_UNFOLDED"] = "1";
-    if (options.unfolded || options.unpacked) defines["TEXMAP_NOISE_UNPACKED"] = "1";
+    if (options.pInTableW) defines["TEXMAP_NOISE_P_IN_W"] = "1";
+    if (options.pWide) defines["TEXMAP_NOISE_P_WIDE"] = "1";
+    if (options.tablesInTextures) defines["TEXMAP_NOISE_TABLES_TEXTURE"] = "1";
     TEXMAP_TRY_ASSIGN(
         CompiledShader shader,
         compiler.compile({"noise_probe.comp.glsl", ShaderStage::Compute, defines, {}}));
@@ -200,6 +239,9 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     TEXMAP_TRY_ASSIGN(p.bakedPipeline,
                       createComputePipeline(ctx, shader.spirv, layout,
                                             {variant, 2u, options.groupX, options.groupY}));
+    TEXMAP_TRY_ASSIGN(p.storePipeline,
+                      createComputePipeline(ctx, shader.spirv, layout,
+                                            {variant, 3u, options.groupX, options.groupY}));
     VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
     queryInfo.queryCount = 2;
@@ -241,7 +283,7 @@ Result<std::vector<float>> NoiseProbe::evaluate(const std::vector<glm::vec3>& po
     return std::vector<float>(v, v + points.size());
 }
 
-Result<GridTiming> NoiseProbe::timeGrid(int nx, int ny, double spacing, double z, bool baked,
+Result<GridTiming> NoiseProbe::timeGrid(int nx, int ny, double spacing, double z, GridWork work,
                                         int repeats, GridTiming* cold, std::vector<float>* values) {
     Impl& p = *impl_;
     TEXMAP_TRY(p.ensureBuffers(1, size_t(nx) * ny));
@@ -252,7 +294,10 @@ Result<GridTiming> NoiseProbe::timeGrid(int nx, int ny, double spacing, double z
     GridTiming best;
     for (int r = 0; r <= repeats; ++r) {
         TEXMAP_TRY_ASSIGN(double ms,
-                          p.dispatch(baked ? p.bakedPipeline : p.gridPipeline, constants, gx, gy));
+                          p.dispatch(work == GridWork::Noise         ? p.gridPipeline.get()
+                                     : work == GridWork::BakedLookup ? p.bakedPipeline.get()
+                                                                     : p.storePipeline.get(),
+                                     constants, gx, gy));
         GridTiming t{ms, double(nx) * ny / (ms * 1e-3)};
         if (r == 0) {
             if (cold) *cold = t;

@@ -19,7 +19,9 @@ struct NoiseProbeOptions {
     bool tablesInStorageBuffer = false;  // benchmark variant; default: a uniform buffer
     bool tablesInSharedMemory = false;   // benchmark variant: copied per workgroup
     bool unfolded = false;               // G[P[.]] as two lookups, literally as taught
-    bool unpacked = false;               // P in its own array instead of the folded table's w
+    bool pInTableW = false;              // P in the folded table's w instead of its own array
+    bool pWide = false;                  // P one entry per 16 bytes
+    bool tablesInTextures = false;       // P and G[P[.]] as 256x1 textures, texelFetch
     uint32_t groupX = 64, groupY = 1;    // workgroup shape
 };
 
@@ -39,8 +41,10 @@ class NoiseProbe {
     // n over an nx x ny grid at (x * spacing, y * spacing, z); `baked`: a trilinear lookup of a
     // 64^3 texture of baked noise instead. Returns the fastest of `repeats` dispatches (the first
     // run, which includes lavapipe's JIT, is reported in `cold`).
-    Result<GridTiming> timeGrid(int nx, int ny, double spacing, double z, bool baked, int repeats,
-                                GridTiming* cold = nullptr, std::vector<float>* values = nullptr);
+    enum class GridWork { Noise, BakedLookup, StoreOnly };
+    Result<GridTiming> timeGrid(int nx, int ny, double spacing, double z, GridWork work,
+                                int repeats, GridTiming* cold = nullptr,
+                                std::vector<float>* values = nullptr);
 
   private:
     struct Impl;

@@ -235,6 +235,7 @@ struct Renderer::Impl {
                 glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]),
                           float(tables.permutation[i]));
             g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
+            g.permutationWide[i] = glm::uvec4(uint32_t(tables.permutation[i]), 0, 0, 0);
         }
         g.turbulenceMean =
             glm::vec4(float(kTurbulenceMeanHermite), float(kTurbulenceMeanQuintic), 0.0f, 0.0f);

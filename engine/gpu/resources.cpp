@@ -65,6 +65,7 @@ size_t formatTexelBytes(VkFormat format) {
         case VK_FORMAT_R8G8B8A8_SRGB:
         case VK_FORMAT_D32_SFLOAT:
         case VK_FORMAT_R32_SFLOAT:
+        case VK_FORMAT_R32_UINT:
             return 4;
         case VK_FORMAT_R16G16B16A16_SFLOAT:
             return 8;

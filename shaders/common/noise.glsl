@@ -22,7 +22,13 @@ layout(std140, set = 0, binding = kBindingNoiseTables) uniform NoiseTablesBlock 
 };
 #endif
 
-#ifdef TEXMAP_NOISE_TABLES_SHARED
+#ifdef TEXMAP_NOISE_TABLES_TEXTURE
+// Benchmark variant: the tables as 256x1 textures read with texelFetch (lavapipe's texture path).
+layout(set = 0, binding = 4) uniform usampler2D noisePermutationTexture;
+layout(set = 0, binding = 5) uniform sampler2D noiseGradientTexture;
+#define TEXMAP_PERMUTATION(j) texelFetch(noisePermutationTexture, ivec2(j, 0), 0).x
+#define TEXMAP_PERMUTED_GRADIENT(j) texelFetch(noiseGradientTexture, ivec2(j, 0), 0)
+#elif defined(TEXMAP_NOISE_TABLES_SHARED)
 // Benchmark variant for compute passes: each workgroup copies the tables into shared memory
 // first (loadNoiseTablesToShared, then a barrier), and the lookups read that copy.
 shared uint sharedPermutation[256];
@@ -37,14 +43,17 @@ void loadNoiseTablesToShared() {
 }
 #define TEXMAP_PERMUTATION(j) sharedPermutation[j]
 #define TEXMAP_PERMUTED_GRADIENT(j) sharedPermutedGradients[j]
-#elif defined(TEXMAP_NOISE_UNPACKED)
-// Benchmark variant: P read from its own packed array (four entries to a uvec4).
-#define TEXMAP_PERMUTATION(j) noiseTables.permutation[(j) >> 2][(j) & 3]
+#elif defined(TEXMAP_NOISE_P_IN_W)
+// Benchmark variant: P[n] rides in the w of the folded table's entry n (as an exact small float).
+#define TEXMAP_PERMUTATION(j) uint(noiseTables.permutedGradients[j].w)
+#define TEXMAP_PERMUTED_GRADIENT(j) noiseTables.permutedGradients[j]
+#elif defined(TEXMAP_NOISE_P_WIDE)
+// Benchmark variant: P with one entry per 16-byte slot (a single-component gather).
+#define TEXMAP_PERMUTATION(j) noiseTables.permutationWide[j].x
 #define TEXMAP_PERMUTED_GRADIENT(j) noiseTables.permutedGradients[j]
 #else
-// Default: P[n] rides in the w of the folded table's entry n (as an exact small float), so both
-// lookups read one 4 KiB table, a single gather each.
-#define TEXMAP_PERMUTATION(j) uint(noiseTables.permutedGradients[j].w)
+// Default (fastest measured on lavapipe): P packed four to a uvec4, and the folded table.
+#define TEXMAP_PERMUTATION(j) noiseTables.permutation[(j) >> 2][(j) & 3]
 #define TEXMAP_PERMUTED_GRADIENT(j) noiseTables.permutedGradients[j]
 #endif
 
@@ -61,6 +70,13 @@ float noiseWeight(float t) {
     return quintic ? 1.0 - t * t * t * (t * (t * 6.0 - 15.0) + 10.0) : 1.0 + t * t * (2.0 * t - 3.0);
 }
 
+#ifdef TEXMAP_NOISE_UNFOLDED
+// The lattice gradient Gamma_ijk, literally G[phi(i + phi(j + phi(k)))] (benchmark variant).
+#define TEXMAP_GRADIENT(i, hjk) noiseTables.gradients[noisePhi((i) + (hjk))].xyz
+#else
+#define TEXMAP_GRADIENT(i, hjk) TEXMAP_PERMUTED_GRADIENT(((i) + (hjk)) & 255).xyz  // = G[phi(...)]
+#endif
+
 float perlinNoise(vec3 q) {
     // NaN or Inf: 0, as the CPU reference. mod(q, 256) keeps the float->int conversion defined for
     // any finite input (|q| > 2^31 would not be), and changes nothing: the hash has period 256.
@@ -70,27 +86,26 @@ float perlinNoise(vec3 q) {
     vec3 cell = floor(q);
     vec3 f = q - cell;
     ivec3 c = ivec3(cell);
-    // Per-axis weights of the two corners: omega(f) and omega(1 - f) (omega is even).
-    vec3 w0 = vec3(noiseWeight(f.x), noiseWeight(f.y), noiseWeight(f.z));
-    vec3 w1 = vec3(noiseWeight(1.0 - f.x), noiseWeight(1.0 - f.y), noiseWeight(1.0 - f.z));
-    float sum = 0.0;
-    for (int dk = 0; dk < 2; ++dk) {
-        int pk = noisePhi(c.z + dk);
-        float wz = dk == 0 ? w0.z : w1.z;
-        for (int dj = 0; dj < 2; ++dj) {
-            int pjk = noisePhi(c.y + dj + pk);
-            float wyz = (dj == 0 ? w0.y : w1.y) * wz;
-            for (int di = 0; di < 2; ++di) {
-#ifdef TEXMAP_NOISE_UNFOLDED
-                vec3 g = noiseTables.gradients[noisePhi(c.x + di + pjk)].xyz;
-#else
-                vec3 g = TEXMAP_PERMUTED_GRADIENT((c.x + di + pjk) & 255).xyz;  // = G[phi(...)]
-#endif
-                vec3 d = f - vec3(di, dj, dk);
-                sum += (di == 0 ? w0.x : w1.x) * wyz * dot(g, d);
-            }
-        }
-    }
+    // The 8-corner sum with weights omega(f) and omega(1 - f) per axis is a trilinear blend with
+    // parameter 1 - omega(f), since omega(f) + omega(1 - f) = 1 for both weights (Hermite:
+    // 2f^3 - 3f^2 + 1 + 2(1-f)^3 - 3(1-f)^2 + 1 = 1): 7 mixes instead of 24 products. Unrolled by
+    // hand: the hashes of the 4 (j, k) columns first, then the 8 gradients.
+    vec3 s = vec3(1.0 - noiseWeight(f.x), 1.0 - noiseWeight(f.y), 1.0 - noiseWeight(f.z));
+    int k0 = noisePhi(c.z), k1 = noisePhi(c.z + 1);
+    int h00 = noisePhi(c.y + k0), h10 = noisePhi(c.y + 1 + k0);
+    int h01 = noisePhi(c.y + k1), h11 = noisePhi(c.y + 1 + k1);
+    vec3 g = f - 1.0;
+    float n000 = dot(TEXMAP_GRADIENT(c.x, h00), f);
+    float n100 = dot(TEXMAP_GRADIENT(c.x + 1, h00), vec3(g.x, f.y, f.z));
+    float n010 = dot(TEXMAP_GRADIENT(c.x, h10), vec3(f.x, g.y, f.z));
+    float n110 = dot(TEXMAP_GRADIENT(c.x + 1, h10), vec3(g.x, g.y, f.z));
+    float n001 = dot(TEXMAP_GRADIENT(c.x, h01), vec3(f.x, f.y, g.z));
+    float n101 = dot(TEXMAP_GRADIENT(c.x + 1, h01), vec3(g.x, f.y, g.z));
+    float n011 = dot(TEXMAP_GRADIENT(c.x, h11), vec3(f.x, g.y, g.z));
+    float n111 = dot(TEXMAP_GRADIENT(c.x + 1, h11), g);
+    float nx00 = mix(n000, n100, s.x), nx10 = mix(n010, n110, s.x);
+    float nx01 = mix(n001, n101, s.x), nx11 = mix(n011, n111, s.x);
+    float sum = mix(mix(nx00, nx10, s.y), mix(nx01, nx11, s.y), s.z);
     return bad ? 0.0 : sum;
 }
 

@@ -90,8 +90,9 @@ struct NoiseTablesGpu {
     // xyz = G[P[n]]: the last two lookups of G[phi(i + phi(j + phi(k)))] folded into one, the
     // same values from fewer gathers (14 table reads a sample instead of 22); w = P[n] as a float.
     vec4 permutedGradients[256];
-    uvec4 permutation[64];  // P[i] = permutation[i >> 2][i & 3]
-    vec4 turbulenceMean;    // x = mean |n| with Hermite weights, y = with quintic weights
+    uvec4 permutation[64];       // P[i] = permutation[i >> 2][i & 3]
+    uvec4 permutationWide[256];  // P[i] = permutationWide[i].x (one scalar per 16-byte slot)
+    vec4 turbulenceMean;         // x = mean |n| with Hermite weights, y = with quintic weights
 };
 
 // Per draw, as push constants.

@@ -338,7 +338,8 @@ int commandBenchNoise(Args a) {
         bool baked;
     };
     struct Shape {
-        bool quintic = false, ssbo = false, shared = false, unfolded = false, unpacked = false;
+        bool quintic = false, ssbo = false, shared = false, unfolded = false, pInW = false,
+             pWide = false, textures = false;
         uint32_t gx = 64, gy = 1;
     };
     auto options = [](Shape shape) {
@@ -347,31 +348,41 @@ int commandBenchNoise(Args a) {
         o.tablesInStorageBuffer = shape.ssbo;
         o.tablesInSharedMemory = shape.shared;
         o.unfolded = shape.unfolded;
-        o.unpacked = shape.unpacked;
+        o.pInTableW = shape.pInW;
+        o.pWide = shape.pWide;
+        o.tablesInTextures = shape.textures;
         o.groupX = shape.gx;
         o.groupY = shape.gy;
         return o;
     };
     const Variant variants[] = {
-        {"GPU, Hermite, as taught: G[P[.]], P array, UBO, 64x1", options({.unfolded = true}),
+        {"GPU, Hermite, as taught: G[P[.]] 2 lookups, UBO, 64x1", options({.unfolded = true}),
          false},
-        {"GPU, Hermite, folded G[P[.]], P array, UBO, 64x1", options({.unpacked = true}), false},
-        {"GPU, Hermite, folded, P in table w, UBO, 64x1 (default)", options({}), false},
+        {"GPU, Hermite, folded G[P[.]] table, UBO, 64x1 (default)", options({}), false},
+        {"GPU, Hermite, folded, P in the table's w", options({.pInW = true}), false},
+        {"GPU, Hermite, folded, P one per 16 bytes", options({.pWide = true}), false},
         {"GPU, Hermite, default, group 8x8", options({.gx = 8, .gy = 8}), false},
         {"GPU, Hermite, default, group 256x1", options({.gx = 256}), false},
+        {"GPU, Hermite, default, tables as textures (texelFetch)", options({.textures = true}),
+         false},
         {"GPU, Hermite, default, tables in SSBO", options({.ssbo = true}), false},
         {"GPU, Hermite, default, shared memory, 64x1", options({.shared = true}), false},
         {"GPU, Hermite, default, shared memory, 256x1", options({.shared = true, .gx = 256}),
          false},
         {"GPU, quintic, default", options({.quintic = true}), false},
         {"GPU baked: trilinear lookup of a 64^3 R32F texture", options({}), true},
+        {"GPU floor: store q.x + q.y only (no noise)", options({}), true},
     };
     for (const Variant& v : variants) {
         auto probe = NoiseProbe::create(*gpu->context, *gpu->compiler, v.options);
         if (!probe) return fail(probe.error().message);
         GridTiming cold;
         std::vector<float> values;
-        auto t = (*probe)->timeGrid(a.width, a.height, spacing, z, v.baked, 5, &cold, &values);
+        const bool floor = std::string(v.name).find("floor") != std::string::npos;
+        const auto work = floor     ? NoiseProbe::GridWork::StoreOnly
+                          : v.baked ? NoiseProbe::GridWork::BakedLookup
+                                    : NoiseProbe::GridWork::Noise;
+        auto t = (*probe)->timeGrid(a.width, a.height, spacing, z, work, 5, &cold, &values);
         if (!t) return fail(t.error().message);
         double rms = 0;
         if (!v.baked && !v.options.quintic) {
