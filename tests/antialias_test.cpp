@@ -31,16 +31,18 @@ TEST_F(Antialias, FarMarbleDoesNotSparkle) {
         auto scene = parseScene(
             kFarMarble, "far.json",
             {std::string("objects.0.material.antialias=") + (antialias ? "true" : "false")});
-        EXPECT_TRUE(scene) << scene.error().message;
+        if (!scene) return Result<Frame>(scene.error());
         auto renderer = Renderer::create(ctx(), compiler(), *scene);
-        EXPECT_TRUE(renderer) << renderer.error().message;
+        if (!renderer) return Result<Frame>(renderer.error());
         (void)(*renderer)->render({w, h, 1});  // warm up (lavapipe compiles at first use)
-        auto frame = (*renderer)->render({w, h, 1}, t);
-        EXPECT_TRUE(frame) << frame.error().message;
-        return std::move(frame).value();
+        return (*renderer)->render({w, h, 1}, t);
     };
     RenderTimings clampedTime, unclampedTime;
-    const Frame clamped = render(true, &clampedTime), unclamped = render(false, &unclampedTime);
+    auto clampedFrame = render(true, &clampedTime), unclampedFrame = render(false, &unclampedTime);
+    ASSERT_TRUE(clampedFrame) << clampedFrame.error().message;
+    ASSERT_TRUE(unclampedFrame) << unclampedFrame.error().message;
+    const Frame& clamped = *clampedFrame;
+    const Frame& unclamped = *unclampedFrame;
 
     auto truthScene = parseScene(kFarMarble, "far.json", {"objects.0.material.antialias=false"});
     ASSERT_TRUE(truthScene);

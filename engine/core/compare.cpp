@@ -122,7 +122,9 @@ Result<CompareStats> compareFrames(const Frame& actual, const Frame& expected,
                     accepted = true;
                     for (int c = 0; c < 3; ++c) {
                         const double a = act[i].c[c];
-                        if (std::isnan(a) || a < lo.c[c] - threshold || a > hi.c[c] + threshold)
+                        // NaN anywhere (actual or bounds) is never legal.
+                        if (std::isnan(a) || std::isnan(lo.c[c]) || std::isnan(hi.c[c]) ||
+                            a < lo.c[c] - threshold || a > hi.c[c] + threshold)
                             accepted = false;
                     }
                 } else if (rule && discontinuity) {

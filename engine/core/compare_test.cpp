@@ -258,6 +258,19 @@ TEST(CompareBounds, AcceptTheIntervalAndNothingElse) {
     EXPECT_EQ(neighbour->failing, 1u);
 }
 
+TEST(CompareBounds, NanBoundsAcceptNothing) {
+    Frame expected(1, 1), actual(1, 1);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    expected.at(0, 0) = glm::vec4(nan, nan, nan, 1.0f);
+    expected.lower = expected.rgba;
+    expected.upper = expected.rgba;
+    expected.region = {1};
+    actual.at(0, 0) = glm::vec4(1.0f);
+    auto stats = compareFrames(actual, expected, CompareOptions{});
+    ASSERT_TRUE(stats);
+    EXPECT_EQ(stats->failing, 1u);
+}
+
 TEST(CompareBounds, SurviveTheExrRoundTrip) {
     Frame f(2, 1);
     f.rgba = {glm::vec4(0.1f, 0.2f, 0.3f, 1.0f), glm::vec4(0.4f, 0.5f, 0.6f, 1.0f)};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "vk_check.h"
@@ -105,9 +106,13 @@ Result<uint32_t> choose(const std::vector<VkPhysicalDevice>& devices, const std:
             if (d.type == "cpu") return d.index;
         return 0u;
     }
-    bool numeric = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), ::isdigit);
+    bool numeric =
+        !wanted.empty() && std::all_of(wanted.begin(), wanted.end(),
+                                       [](unsigned char c) { return std::isdigit(c) != 0; });
     if (numeric) {
-        unsigned long index = std::stoul(wanted);
+        // At most 9 digits fit any index without overflow; more cannot name a device.
+        const unsigned long index =
+            wanted.size() <= 9 ? std::strtoul(wanted.c_str(), nullptr, 10) : ~0ul;
         if (index < infos.size()) return uint32_t(index);
         return makeError("no Vulkan device with index " + wanted + "; devices:" + list);
     }
@@ -245,7 +250,10 @@ Result<VkCommandBuffer> Context::beginCommands() {
     TEXMAP_VK(vkAllocateCommandBuffers(device_, &info, &commands));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    TEXMAP_VK(vkBeginCommandBuffer(commands, &begin));
+    if (VkResult r = vkBeginCommandBuffer(commands, &begin); r != VK_SUCCESS) {
+        vkFreeCommandBuffers(device_, commandPool_, 1, &commands);
+        return vkStatus(r, "vkBeginCommandBuffer").error();
+    }
     return commands;
 }
 

@@ -5,6 +5,7 @@
 
 #include "../../shaders/shared/gpu_types.h"
 #include "core/noise_tables.h"
+#include "gpu_types.h"
 #include "pipelines.h"
 #include "vk_check.h"
 
@@ -125,15 +126,7 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
     auto impl = std::make_unique<Impl>(ctx, options);
     Impl& p = *impl;
     const NoiseTables tables = makeNoiseTables(options.seed);
-    gpu::NoiseTablesGpu g{};
-    for (int i = 0; i < NoiseTables::kSize; ++i) {
-        g.gradients[i] = glm::vec4(glm::vec3(tables.gradients[i]), 0.0f);
-        g.permutedGradients[i] =
-            glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]),
-                      float(tables.permutation[i]));
-        g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
-        g.permutationWide[i] = glm::uvec4(uint32_t(tables.permutation[i]), 0, 0, 0);
-    }
+    gpu::NoiseTablesGpu g = packNoiseTables(tables);
     TEXMAP_TRY_ASSIGN(p.tables, createBufferWithData(ctx, &g, sizeof g,
                                                      options.tablesInStorageBuffer
                                                          ? VK_BUFFER_USAGE_STORAGE_BUFFER_BIT
@@ -146,6 +139,9 @@ Result<std::unique_ptr<NoiseProbe>> NoiseProbe::create(Context& ctx, ShaderCompi
                    kBakedSize,
                    1,
                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+    TEXMAP_TRY(requireFormatFeatures(ctx, VK_FORMAT_R32_SFLOAT,
+                                     VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+                                     "noise probe (R32_SFLOAT sampled with linear filtering)"));
     TEXMAP_TRY_ASSIGN(p.baked, createImage(ctx, desc));
     // The tables as 256x1 textures too (the texture-path benchmark variant reads them).
     std::vector<uint32_t> permutation(256);
@@ -292,13 +288,14 @@ Result<GridTiming> NoiseProbe::timeGrid(int nx, int ny, double spacing, double z
     const uint32_t gx = (uint32_t(nx) + p.options.groupX - 1) / p.options.groupX;
     const uint32_t gy = (uint32_t(ny) + p.options.groupY - 1) / p.options.groupY;
     GridTiming best;
+    repeats = std::max(repeats, 1);
     for (int r = 0; r <= repeats; ++r) {
         TEXMAP_TRY_ASSIGN(double ms,
                           p.dispatch(work == GridWork::Noise         ? p.gridPipeline.get()
                                      : work == GridWork::BakedLookup ? p.bakedPipeline.get()
                                                                      : p.storePipeline.get(),
                                      constants, gx, gy));
-        GridTiming t{ms, double(nx) * ny / (ms * 1e-3)};
+        GridTiming t{ms, ms > 0 ? double(nx) * ny / (ms * 1e-3) : 0.0};
         if (r == 0) {
             if (cold) *cold = t;
             continue;  // the first dispatch includes the JIT

@@ -73,9 +73,11 @@ TEST_P(GpuNoise, HasPeriod256) {
     std::uniform_int_distribution<int> u(-4, 4);
     std::uniform_int_distribution<int> frac(0, 1 << 20);
     int firstInexact = 0;
-    for (int k : {1, -1, 2, -3, 16, 1000, -4096, 1 << 14}) {
+    for (int k : {1, -1, 2, -3, 16, 1000, -4096}) {
         const int intBits = int(std::ceil(std::log2(256.0 * std::abs(k) + 8.0)));
         const int fracBits = std::min(10, 24 - intBits - 1);
+        // At least 2 fractional bits, so the points are not all lattice points (where n = 0).
+        ASSERT_GE(fracBits, 2) << "k = " << k;
         const float step = std::ldexp(1.0f, -fracBits);
         std::vector<glm::vec3> base(500), shifted;
         for (auto& p : base)

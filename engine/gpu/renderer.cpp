@@ -10,6 +10,7 @@
 #include "core/materials/noise_family.h"
 #include "core/noise_tables.h"
 #include "core/texture_image.h"
+#include "gpu_types.h"
 #include "pipelines.h"
 #include "vk_check.h"
 
@@ -201,6 +202,9 @@ struct Renderer::Impl {
         desc.mipLevels = 1;
         desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        TEXMAP_TRY(requireFormatFeatures(
+            ctx, desc.format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+            "environment image \"" + desc.name + "\" (sampled with linear filtering)"));
         TEXMAP_TRY_ASSIGN(Image created, createImage(ctx, desc));
         environment = std::make_unique<Image>(std::move(created));
         TEXMAP_TRY(uploadImage(ctx, *environment, image.texels.data(), image.texels.size()));
@@ -228,17 +232,7 @@ struct Renderer::Impl {
 
     Status buildNoiseTables() {
         const NoiseTables tables = makeNoiseTables(scene.noiseSeed);
-        gpu::NoiseTablesGpu g{};
-        for (int i = 0; i < NoiseTables::kSize; ++i) {
-            g.gradients[i] = glm::vec4(glm::vec3(tables.gradients[i]), 0.0f);
-            g.permutedGradients[i] =
-                glm::vec4(glm::vec3(tables.gradients[size_t(tables.permutation[i])]),
-                          float(tables.permutation[i]));
-            g.permutation[i >> 2][i & 3] = uint32_t(tables.permutation[i]);
-            g.permutationWide[i] = glm::uvec4(uint32_t(tables.permutation[i]), 0, 0, 0);
-        }
-        g.turbulenceMean =
-            glm::vec4(float(kTurbulenceMeanHermite), float(kTurbulenceMeanQuintic), 0.0f, 0.0f);
+        const gpu::NoiseTablesGpu g = packNoiseTables(tables);
         TEXMAP_TRY_ASSIGN(noiseTables, createBufferWithData(ctx, &g, sizeof g,
                                                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
         record(BuiltKind::NoiseTable, "noise tables (seed " + std::to_string(scene.noiseSeed) + ")",
@@ -248,14 +242,10 @@ struct Renderer::Impl {
     }
 
     Status buildBakedImages() {
-        VkFormatProperties props;
-        vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), kBakedFieldFormat, &props);
-        const VkFormatFeatureFlags need =
-            VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-        if ((props.optimalTilingFeatures & need) != need)
-            return makeError(
-                "baked noise needs R32_SFLOAT storage images with linear filtering, which " +
-                ctx.info().name + " does not offer");
+        TEXMAP_TRY(requireFormatFeatures(
+            ctx, kBakedFieldFormat,
+            VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+            "baked noise (R32_SFLOAT storage image, sampled with linear filtering)"));
         for (size_t i = 0; i < scene.materials.size(); ++i) {
             const MaterialDesc& m = scene.materials[i];
             bool used = false;

@@ -1,6 +1,7 @@
 #include "resources.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "vk_check.h"
@@ -101,6 +102,21 @@ Result<Buffer> createBufferWithData(Context& ctx, const void* data, VkDeviceSize
     TEXMAP_TRY_ASSIGN(Buffer b, createBuffer(ctx, size, usage));
     if (size > 0) std::memcpy(b.mapped, data, size_t(size));
     return b;
+}
+
+Status requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureFlags features,
+                             const std::string& what) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &props);
+    if ((props.optimalTilingFeatures & features) == features) return Ok{};
+    return makeError(what + ": format " + std::to_string(format) + " lacks format features 0x" +
+                     [&] {
+                         char b[16];
+                         std::snprintf(b, sizeof b, "%x",
+                                       unsigned(features & ~props.optimalTilingFeatures));
+                         return std::string(b);
+                     }() +
+                     " on " + ctx.info().name);
 }
 
 Status checkImageLimits(const Context& ctx, const ImageDesc& d) {
@@ -299,6 +315,16 @@ Result<std::vector<uint8_t>> readImage(Context& ctx, Image& image, uint32_t leve
     copy.imageExtent = e;
     vkCmdCopyImageToBuffer(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            staging.buffer, 1, &copy);
+    // A fence does not make device writes visible to the host: make the copy's writes so.
+    VkMemoryBarrier2 hostBarrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    hostBarrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    hostBarrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    hostBarrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    hostBarrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &hostBarrier;
+    vkCmdPipelineBarrier2(commands, &dep);
     if (previous != VK_IMAGE_LAYOUT_UNDEFINED) transitionImage(commands, image, previous);
     TEXMAP_TRY(ctx.submitAndWait(commands));
     const auto* p = static_cast<const uint8_t*>(staging.mapped);

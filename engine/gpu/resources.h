@@ -47,6 +47,11 @@ struct Image {
 uint32_t fullMipCount(uint32_t width, uint32_t height, uint32_t depth = 1);
 size_t formatTexelBytes(VkFormat format);
 
+// Fails, naming `what` and the device, unless optimal-tiling images of `format` have `features`
+// (e.g. linear filtering of 32-bit float formats is optional on GPUs).
+Status requireFormatFeatures(const Context& ctx, VkFormat format, VkFormatFeatureFlags features,
+                             const std::string& what);
+
 // Checks maxImageDimension*, maxImageArrayLayers and vkGetPhysicalDeviceImageFormatProperties
 // before creating; the error names the limit that is exceeded.
 Status checkImageLimits(const Context& ctx, const ImageDesc& desc);

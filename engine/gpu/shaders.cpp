@@ -270,8 +270,11 @@ Result<CompiledShader> ShaderCompiler::compile(const ShaderSource& source) {
             std::ofstream o(temp, std::ios::binary);
             o.write(reinterpret_cast<const char*>(out.spirv.data()),
                     std::streamsize(out.spirv.size() * 4));
+            o.close();
+            // A short write (disk full) must not become a truncated module in the cache.
+            if (!o) fs::remove(temp, ec);
         }
-        fs::rename(temp, cached, ec);
+        if (fs::exists(temp, ec)) fs::rename(temp, cached, ec);
         if (ec) fs::remove(temp, ec);
     }
     return out;

@@ -1,5 +1,7 @@
 #include "materials.h"
 
+#include "parallel.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -215,19 +217,6 @@ const std::vector<MaterialEvaluator>& evaluators() {
         noiseFamilyEvaluator("mottled", {"threshold", "softness"}, {}, mottledEvaluate),
     };
     return table;
-}
-
-// Runs body(i) for i in [0, count) on `threads` std::threads (each i exactly once, on one thread).
-template <typename Body>
-void parallelFor(int count, int threads, const Body& body) {
-    std::atomic<int> next{0};
-    auto worker = [&] {
-        for (int i = next++; i < count; i = next++) body(i);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min(threads, count); ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
 }
 
 // The finaliser of SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "materials.h"
+#include "parallel.h"
 
 namespace texmap::reference {
 
@@ -347,14 +348,7 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
             frame.upper[p] = glm::vec4(glm::vec3(highSum / double(k * k)), 1.0f);
         }
     };
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int y = nextRow++; y < height; y = nextRow++) boundRow(y);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    parallelFor(height, threads, boundRow);
 }
 
 // Where a noise material's octave clamp is active, the colour depends on the footprint, which the
@@ -409,14 +403,7 @@ void addFootprintBounds(const Tracer& tracer, const Scene& scene, const Options&
             }
         }
     };
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int y = nextRow++; y < height; y = nextRow++) boundRow(y);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    parallelFor(height, threads, boundRow);
 }
 
 }  // namespace
@@ -459,14 +446,7 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     };
 
     threads = std::min(threads, height);
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int y = nextRow++; y < height; y = nextRow++) renderRow(y);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    parallelFor(height, threads, renderRow);
     if (options.positionTolerance > 0.0) addBounds(tracer, options, frame, threads);
     if (options.footprintBounds) {
         if (!frame.hasBounds()) {

@@ -205,6 +205,8 @@ int commandRender(const Args& a) {
             i + 1, t.gpuMs, t.readbackMs, t.submitWaitMs, elapsedMs(frameStart),
             i == 0 ? " (first use: includes lavapipe's shader JIT)" : "");
     }
+    // A frame rendered with validation messages is not trusted: report them and write nothing.
+    if (int status = checkValidation(*gpu->context); status != 0) return status;
     if (auto written = writeFrame(out, *frame); !written) return fail(written.error().message);
     std::printf("scene %s: %dx%d, %d spp, built in %.1f ms\n", scene->path.c_str(), a.width,
                 a.height, a.spp, buildMs);

@@ -1,0 +1,28 @@
+#include "gpu_types.h"
+
+namespace texmap {
+
+// The layouts the shaders assume (std140/std430 agree because every member is a vec4, uvec4 or
+// mat4): any padding the compiler added would shift every later member on the GPU.
+static_assert(sizeof(gpu::Light) == 32);
+static_assert(sizeof(gpu::FrameUniforms) == 64 + 8 * 16 + gpu::kMaxLights * sizeof(gpu::Light));
+static_assert(sizeof(gpu::MaterialParams) == 10 * 16);
+static_assert(sizeof(gpu::ObjectConstants) == 128,
+              "push constants: 128 bytes is every device's minimum");
+static_assert(sizeof(gpu::NoiseTablesGpu) == (256 + 256 + 64 + 256 + 1) * 16);
+
+gpu::NoiseTablesGpu packNoiseTables(const NoiseTables& tables) {
+    gpu::NoiseTablesGpu g{};
+    for (int i = 0; i < NoiseTables::kSize; ++i) {
+        const int p = tables.permutation[i];
+        g.gradients[i] = glm::vec4(glm::vec3(tables.gradients[i]), 0.0f);
+        g.permutedGradients[i] = glm::vec4(glm::vec3(tables.gradients[size_t(p)]), float(p));
+        g.permutation[i >> 2][i & 3] = uint32_t(p);
+        g.permutationWide[i] = glm::uvec4(uint32_t(p), 0, 0, 0);
+    }
+    g.turbulenceMean =
+        glm::vec4(float(kTurbulenceMeanHermite), float(kTurbulenceMeanQuintic), 0.0f, 0.0f);
+    return g;
+}
+
+}  // namespace texmap
