@@ -204,6 +204,16 @@ Result<std::unique_ptr<Context>> Context::create(const DeviceOptions& options) {
     features13.synchronization2 = VK_TRUE;
     features13.maintenance4 =
         VK_TRUE;  // required in 1.3; SPIR-V 1.6 compute shaders use LocalSizeId
+    // Optional 1.2 features texmap uses when the device has them.
+    VkPhysicalDeviceVulkan12Features supported12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &supported12};
+    vkGetPhysicalDeviceFeatures2(ctx->physical_, &query);
+    VkPhysicalDeviceVulkan12Features features12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    features12.samplerMirrorClampToEdge = supported12.samplerMirrorClampToEdge;
+    ctx->mirrorClampToEdge_ = supported12.samplerMirrorClampToEdge == VK_TRUE;
+    features13.pNext = &features12;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
     features.features.samplerAnisotropy = ctx->features_.samplerAnisotropy;
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};

@@ -45,6 +45,9 @@ class Context {
     const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
     const VkPhysicalDeviceFeatures& features() const { return features_; }
     const PhysicalDeviceInfo& info() const { return info_; }
+    // VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE is an optional (1.2) feature, enabled if
+    // present.
+    bool mirrorClampToEdge() const { return mirrorClampToEdge_; }
 
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
     // "installed but not enabled", "enabled", or "not installed".
@@ -75,6 +78,7 @@ class Context {
     VkPhysicalDeviceFeatures features_{};
     VkPhysicalDeviceMemoryProperties memory_{};
     PhysicalDeviceInfo info_;
+    bool mirrorClampToEdge_ = false;
     std::string validationState_;
     std::atomic<uint64_t> validationMessages_{0};
     VkCommandPool commandPool_ = VK_NULL_HANDLE;

@@ -1,0 +1,59 @@
+// The lecture's texture lookups written out over texelFetch (REPEAT wrap), to be compared with the
+// hardware sampler (engine/reference/sampler.h has the double-precision twin):
+//   nearest: "remove the integer portion", u_f = u - floor(u), i = min(floor(u_f * w), w - 1)
+//            (fract can round a tiny negative u up to 1.0, so the index is clamped to w - 1)
+//   bilinear: x = u_f * w - 0.5, i0 = floor(x), a = x - i0, neighbours i0 and i0 + 1 wrapped mod w
+//            (Vulkan's texel centres at +0.5; the slide's floor(u * w) form is half a texel off)
+//   trilinear: bilinear in levels floor(lambda) and floor(lambda) + 1, blended by fract(lambda)
+#ifndef TEXMAP_LECTURE_SAMPLING_GLSL
+#define TEXMAP_LECTURE_SAMPLING_GLSL
+
+int lectureNearestIndex(float u, int w) {
+    float f = u - floor(u);
+    return min(int(floor(f * float(w))), w - 1);
+}
+
+int lectureWrap(int i, int w) {
+    int r = i % w;  // GLSL % of a negative int is undefined: fix the sign by hand
+    return r < 0 ? r + w : r;
+}
+
+vec4 lectureNearest(sampler2D t, vec2 uv, int level) {
+    ivec2 size = textureSize(t, level);
+    return texelFetch(t, ivec2(lectureNearestIndex(uv.x, size.x), lectureNearestIndex(uv.y, size.y)), level);
+}
+
+vec4 lectureBilinear(sampler2D t, vec2 uv, int level) {
+    ivec2 size = textureSize(t, level);
+    vec2 x = (uv - floor(uv)) * vec2(size) - 0.5;
+    vec2 base = floor(x);
+    vec2 a = x - base;
+    ivec2 i0 = ivec2(base);
+    int x0 = lectureWrap(i0.x, size.x), x1 = lectureWrap(i0.x + 1, size.x);
+    int y0 = lectureWrap(i0.y, size.y), y1 = lectureWrap(i0.y + 1, size.y);
+    vec4 bottom = mix(texelFetch(t, ivec2(x0, y0), level), texelFetch(t, ivec2(x1, y0), level), a.x);
+    vec4 top = mix(texelFetch(t, ivec2(x0, y1), level), texelFetch(t, ivec2(x1, y1), level), a.x);
+    return mix(bottom, top, a.y);
+}
+
+// lavapipe (Mesa 22.3.6) returns 0 from texelFetch when the level differs between the lanes it
+// runs together (measured: TextureLookups.LectureLevelsMayDifferPerLookup), so the level is
+// reached by a loop whose counter is the same in every lane.
+vec4 lectureBilinearAtLevel(sampler2D t, vec2 uv, int level, int levels) {
+    vec4 r = vec4(0.0);
+    for (int l = 0; l < levels; ++l)
+        if (l == level) r = lectureBilinear(t, uv, l);
+    return r;
+}
+
+// `levels` is the texture's mip count (passed in, so the clamp does not depend on a query).
+vec4 lectureTrilinear(sampler2D t, vec2 uv, float lambda, int levels) {
+    int last = levels - 1;
+    float l = clamp(lambda, 0.0, float(last));
+    int l0 = int(floor(l));
+    int l1 = min(l0 + 1, last);
+    return mix(lectureBilinearAtLevel(t, uv, l0, levels), lectureBilinearAtLevel(t, uv, l1, levels),
+               l - float(l0));
+}
+
+#endif
