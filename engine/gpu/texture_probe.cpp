@@ -17,6 +17,7 @@ struct TextureProbe::Impl {
     UniqueDescriptorPool pool;
     VkDescriptorSet set = VK_NULL_HANDLE;
     std::vector<std::pair<uint32_t, UniquePipeline>> pipelines;  // by mode
+    UniqueQueryPool queries;
     explicit Impl(Context& c) : ctx(c) {}
 
     Result<Image> upload(ImageKind kind, uint32_t w, uint32_t h, uint32_t d,
@@ -93,6 +94,12 @@ Result<std::unique_ptr<TextureProbe>> TextureProbe::create(Context& ctx, ShaderC
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &setLayout;
     TEXMAP_VK(vkAllocateDescriptorSets(ctx.device(), &alloc, &p.set));
+    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    queryInfo.queryCount = 2;
+    VkQueryPool queries = VK_NULL_HANDLE;
+    TEXMAP_VK(vkCreateQueryPool(ctx.device(), &queryInfo, nullptr, &queries));
+    p.queries = UniqueQueryPool(ctx.device(), queries);
     return std::unique_ptr<TextureProbe>(new TextureProbe(std::move(impl)));
 }
 
@@ -111,7 +118,7 @@ Result<std::vector<std::vector<uint8_t>>> TextureProbe::setTexture(
 }
 
 Result<std::vector<glm::vec4>> TextureProbe::run(ProbeMode mode, const ProbeSampler& s,
-                                                 const std::vector<ProbeLookup>& lookups) {
+                                                 const std::vector<ProbeLookup>& lookups, double* gpuMs) {
     Impl& p = *impl_;
     if (s.anisotropy > 0.0f && (s.magFilter != VK_FILTER_LINEAR || s.minFilter != VK_FILTER_LINEAR))
         return makeError(
@@ -171,7 +178,10 @@ Result<std::vector<glm::vec4>> TextureProbe::run(ProbeMode mode, const ProbeSamp
                             nullptr);
     const uint32_t constants[2] = {uint32_t(lookups.size()), p.texture2D.desc.mipLevels};
     vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof constants, constants);
+    vkCmdResetQueryPool(cmd, p.queries, 0, 2);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, p.queries, 0);
     vkCmdDispatch(cmd, (constants[0] + 63) / 64, 1, 1);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, p.queries, 1);
     VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
     barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     barrier.srcAccessMask = VK_ACCESS_2_SHADER_WRITE_BIT;
@@ -182,6 +192,12 @@ Result<std::vector<glm::vec4>> TextureProbe::run(ProbeMode mode, const ProbeSamp
     dep.pMemoryBarriers = &barrier;
     vkCmdPipelineBarrier2(cmd, &dep);
     TEXMAP_TRY(p.ctx.submitAndWait(cmd));
+    if (gpuMs) {
+        uint64_t stamps[2] = {};
+        TEXMAP_VK(vkGetQueryPoolResults(p.ctx.device(), p.queries, 0, 2, sizeof stamps, stamps, sizeof(uint64_t),
+                                        VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        *gpuMs = double(stamps[1] - stamps[0]) * p.ctx.limits().timestampPeriod * 1e-6;
+    }
     std::vector<glm::vec4> results(lookups.size());
     std::memcpy(results.data(), out.mapped, results.size() * 16);
     return results;

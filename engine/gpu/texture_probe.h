@@ -51,8 +51,10 @@ class TextureProbe {
                                                          uint32_t height, uint32_t depth,
                                                          const std::vector<uint8_t>& rgba8,
                                                          bool mipmaps);
+    // `gpuMs`, if given, receives the dispatch's GPU time (timestamps around it). The first run
+    // of a mode includes lavapipe's JIT: time a second run.
     Result<std::vector<glm::vec4>> run(ProbeMode mode, const ProbeSampler& sampler,
-                                       const std::vector<ProbeLookup>& lookups);
+                                       const std::vector<ProbeLookup>& lookups, double* gpuMs = nullptr);
 
   private:
     struct Impl;
