@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/materials/noise_family.h"
+#include "core/materials/texture_materials.h"
 #include "core/noise_tables.h"
 #include "core/texture_image.h"
 #include "gpu_types.h"
@@ -120,6 +121,14 @@ struct Renderer::Impl {
         VkDescriptorSet writeSet = VK_NULL_HANDLE;  // image3D, bake pass
     };
     std::vector<BakedField> baked;
+    // One texture per image or volume material, with its own sampler.
+    struct MaterialTexture {
+        size_t material = 0;
+        Image image;
+        UniqueSampler sampler;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+    std::vector<MaterialTexture> textures;
     UniqueSampler bakedSampler;
     UniqueDescriptorSetLayout bakedReadLayout, bakedWriteLayout;
     UniquePipelineLayout bakePipelineLayout;
@@ -242,6 +251,12 @@ struct Renderer::Impl {
     }
 
     Status buildBakedImages() {
+        bool any = false;
+        for (const SceneObject& o : scene.objects) {
+            const MaterialDesc& m = scene.materials[o.material];
+            any = any || (isNoiseFamily(m) && isBaked(m));
+        }
+        if (!any) return Ok{};  // the 3D textures are volumes, not baked noise
         TEXMAP_TRY(requireFormatFeatures(
             ctx, kBakedFieldFormat,
             VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
@@ -277,6 +292,106 @@ struct Renderer::Impl {
         TEXMAP_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
         bakedSampler = UniqueSampler(ctx.device(), sampler);
         record(BuiltKind::Sampler, "baked fields", "linear in u, v, w, clamp to edge");
+        return Ok{};
+    }
+
+    static VkSamplerAddressMode addressMode(const std::string& wrap) {
+        if (wrap == "mirror") return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+        if (wrap == "clamp") return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        if (wrap == "border") return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+        if (wrap == "mirror-clamp") return VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE;
+        return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    }
+
+    // Image and volume materials: their texture (mip chain on the GPU), sampler and level count.
+    Status buildTextures() {
+        for (size_t i = 0; i < scene.materials.size(); ++i) {
+            const MaterialDesc& m = scene.materials[i];
+            bool used = false;
+            for (const SceneObject& o : scene.objects) used = used || o.material == i;
+            if (!used || !usesTexture(m)) continue;
+            MaterialTexture t;
+            t.material = i;
+            ImageDesc desc;
+            std::vector<uint8_t> texels;
+            std::string detail;
+            if (m.kind == "image") {
+                TEXMAP_TRY_ASSIGN(
+                    TextureImage image,
+                    loadTextureImage(m.option("file"), m.option("colorspace") == "srgb"
+                                                           ? ColorRole::Color
+                                                           : ColorRole::Data));
+                desc.name = m.option("file");
+                desc.kind = ImageKind::Image2D;
+                desc.format = vulkanFormat(image.format);
+                desc.width = uint32_t(image.width);
+                desc.height = uint32_t(image.height);
+                texels = std::move(image.texels);
+                detail = std::string(texelFormatName(image.format));
+            } else {
+                const uint32_t n = uint32_t(m.scalar("resolution"));
+                desc.name = "volume of " + m.name;
+                desc.kind = ImageKind::Image3D;
+                desc.format = VK_FORMAT_R8G8B8A8_SRGB;
+                desc.width = desc.height = desc.depth = n;
+                texels = generateVolume(m);
+                detail = m.option("generate") + ", RGBA8 sRGB";
+            }
+            desc.mipLevels = m.option("mipmaps") == "true" ? 0u : 1u;
+            desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+            const std::string& filter = m.option("filter");
+            if (filter != "nearest")
+                TEXMAP_TRY(requireFormatFeatures(
+                    ctx, desc.format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+                    "texture \"" + desc.name + "\" (filter " + filter + ")"));
+            TEXMAP_TRY_ASSIGN(t.image, createImage(ctx, desc));
+            TEXMAP_TRY(uploadImage(ctx, t.image, texels.data(), texels.size()));
+            packed[i].integers.y = t.image.desc.mipLevels;
+            record(desc.kind == ImageKind::Image3D ? BuiltKind::Image3D : BuiltKind::Image2D,
+                   desc.name,
+                   std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                       (desc.kind == ImageKind::Image3D ? "x" + std::to_string(desc.depth) : "") +
+                       " " + detail + ", " + std::to_string(t.image.desc.mipLevels) +
+                       " mip levels (GPU blits)");
+
+            VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+            const VkFilter f = filter == "nearest" ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+            info.magFilter = info.minFilter = f;
+            info.mipmapMode = filter == "trilinear" ? VK_SAMPLER_MIPMAP_MODE_LINEAR
+                                                    : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+            info.addressModeU = addressMode(m.option("wrapU"));
+            info.addressModeV = addressMode(m.option("wrapV"));
+            info.addressModeW = addressMode(m.option("wrapW"));
+            for (VkSamplerAddressMode a : {info.addressModeU, info.addressModeV, info.addressModeW})
+                if (a == VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE && !ctx.mirrorClampToEdge())
+                    return makeError(m.name + ": wrap mirror-clamp is not supported by " +
+                                     ctx.info().name);
+            const float maxBias = ctx.limits().maxSamplerLodBias;
+            info.mipLodBias = std::clamp(float(m.scalar("lodBias")), -maxBias, maxBias);
+            info.maxLod = VK_LOD_CLAMP_NONE;
+            info.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+            const double anisotropy = m.scalar("anisotropy");
+            if (anisotropy > 1.0) {
+                if (!ctx.features().samplerAnisotropy)
+                    return makeError(m.name + ": anisotropic filtering is not supported by " +
+                                     ctx.info().name);
+                info.anisotropyEnable = VK_TRUE;
+                info.maxAnisotropy = std::min(float(anisotropy), ctx.limits().maxSamplerAnisotropy);
+            }
+            VkSampler sampler = VK_NULL_HANDLE;
+            TEXMAP_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
+            t.sampler = UniqueSampler(ctx.device(), sampler);
+            record(BuiltKind::Sampler, m.name,
+                   filter + ", wrap " + m.option("wrapU") + "/" + m.option("wrapV") +
+                       (desc.kind == ImageKind::Image3D ? "/" + m.option("wrapW") : "") +
+                       (anisotropy > 1.0 ? ", anisotropy " + std::to_string(int(info.maxAnisotropy))
+                                         : "") +
+                       (info.mipLodBias != 0.0f ? ", LOD bias " + std::to_string(info.mipLodBias)
+                                                : ""));
+            textures.push_back(std::move(t));
+        }
+        // The level counts went into the packed parameters (the lecture's lookup reads them).
+        std::memcpy(materials.mapped, packed.data(), packed.size() * sizeof(gpu::MaterialParams));
         return Ok{};
     }
 
@@ -332,30 +447,35 @@ struct Renderer::Impl {
         TEXMAP_VK(vkCreateDescriptorSetLayout(ctx.device(), &layoutInfo, nullptr, &rawLayout));
         setLayout = UniqueDescriptorSetLayout(ctx.device(), rawLayout);
 
+        // Set 1 (a material's own texture) exists only when some material has one.
+        if (!baked.empty() || !textures.empty()) {
+            TEXMAP_TRY_ASSIGN(bakedReadLayout,
+                              makeSetLayout({{gpu::kBindingMaterialTexture,
+                                              VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}));
+            TEXMAP_TRY_ASSIGN(pipelineLayout, makePipelineLayout({rawLayout, bakedReadLayout}));
+        } else {
+            TEXMAP_TRY_ASSIGN(pipelineLayout, makePipelineLayout({rawLayout}));
+        }
         if (!baked.empty()) {
-            TEXMAP_TRY_ASSIGN(
-                bakedReadLayout,
-                makeSetLayout({{gpu::kBindingBakedField, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}));
             TEXMAP_TRY_ASSIGN(
                 bakedWriteLayout,
                 makeSetLayout({{gpu::kBindingBakedField, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
                                 VK_SHADER_STAGE_COMPUTE_BIT, nullptr}}));
-            TEXMAP_TRY_ASSIGN(pipelineLayout, makePipelineLayout({rawLayout, bakedReadLayout}));
             TEXMAP_TRY_ASSIGN(bakePipelineLayout,
                               makePipelineLayout({rawLayout, bakedWriteLayout}));
-        } else {
-            TEXMAP_TRY_ASSIGN(pipelineLayout, makePipelineLayout({rawLayout}));
         }
 
-        const uint32_t bakedCount = uint32_t(baked.size());
+        const uint32_t bakedCount = uint32_t(baked.size()),
+                       textureCount = uint32_t(textures.size());
         std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
-        if (environment || bakedCount)
-            sizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1 + bakedCount});
+        if (environment || bakedCount || textureCount)
+            sizes.push_back(
+                {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1 + bakedCount + textureCount});
         if (bakedCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, bakedCount});
         VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        poolInfo.maxSets = 1 + 2 * bakedCount;
+        poolInfo.maxSets = 1 + 2 * bakedCount + textureCount;
         poolInfo.poolSizeCount = uint32_t(sizes.size());
         poolInfo.pPoolSizes = sizes.data();
         VkDescriptorPool rawPool = VK_NULL_HANDLE;
@@ -392,7 +512,19 @@ struct Renderer::Impl {
             writes.push_back(w);
         }
         std::vector<VkDescriptorImageInfo> bakedInfos;
-        bakedInfos.reserve(2 * baked.size());
+        bakedInfos.reserve(2 * baked.size() + textures.size());
+        for (MaterialTexture& t : textures) {
+            TEXMAP_TRY_ASSIGN(t.set, allocateSet(bakedReadLayout));
+            bakedInfos.push_back(
+                {t.sampler, t.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            w.dstSet = t.set;
+            w.dstBinding = gpu::kBindingMaterialTexture;
+            w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            w.pImageInfo = &bakedInfos.back();
+            writes.push_back(w);
+        }
         for (BakedField& f : baked) {
             TEXMAP_TRY_ASSIGN(f.readSet, allocateSet(bakedReadLayout));
             TEXMAP_TRY_ASSIGN(f.writeSet, allocateSet(bakedWriteLayout));
@@ -658,6 +790,10 @@ struct Renderer::Impl {
                 if (f.material == o.material)
                     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 1,
                                             1, &f.readSet, 0, nullptr);
+            for (const MaterialTexture& t : textures)
+                if (t.material == o.material)
+                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 1,
+                                            1, &t.set, 0, nullptr);
             gpu::ObjectConstants constants{};
             const glm::dmat4 modelView = view * o.model;
             constants.modelView = glm::mat4(modelView);
@@ -692,6 +828,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Context& ctx, ShaderCompiler&
     if (renderer->features_.noiseTables) TEXMAP_TRY(r.buildNoiseTables());
     if (renderer->features_.environmentImage) TEXMAP_TRY(r.buildEnvironment());
     if (renderer->features_.textures3D) TEXMAP_TRY(r.buildBakedImages());
+    if (renderer->features_.textures2D || renderer->features_.textures3D)
+        TEXMAP_TRY(r.buildTextures());
     TEXMAP_TRY(r.buildDescriptors());
     TEXMAP_TRY(r.buildPipelines(renderer->features_));
     TEXMAP_TRY(r.runBakes());

@@ -225,11 +225,11 @@ std::pair<double, double> widenLodRange(std::pair<double, double> range, const L
     return {std::min(range.first, range.second) - e, std::max(range.first, range.second) + e};
 }
 
-Verdict verifyLookup(const Texture& t, const SamplerState& s, glm::dvec3 coord,
-                     std::pair<double, double> lambdaRange, glm::dvec4 result,
-                     const LookupPrecision& p) {
-    for (int c = 0; c < 4; ++c)
-        if (std::isnan(result[c])) return {false, std::numeric_limits<double>::infinity()};
+namespace {
+
+// Every box of legal values (before the colour threshold) for the lookup.
+std::vector<Box> legalBoxes(const Texture& t, const SamplerState& s, glm::dvec3 coord,
+                            std::pair<double, double> lambdaRange, const LookupPrecision& p) {
     // The device's lambda is clamped to [minLod, maxLod] ("LOD Operation").
     const auto clampLod = [&](double l) {
         if (l > s.maxLod) l = s.maxLod;
@@ -275,6 +275,31 @@ Verdict verifyLookup(const Texture& t, const SamplerState& s, glm::dvec3 coord,
         }
     }
 
+    return boxes;
+}
+
+}  // namespace
+
+std::pair<glm::dvec4, glm::dvec4> legalRange(const Texture& t, const SamplerState& s,
+                                             glm::dvec3 coord,
+                                             std::pair<double, double> lambdaRange,
+                                             const LookupPrecision& p) {
+    const std::vector<Box> boxes = legalBoxes(t, s, coord, lambdaRange, p);
+    glm::dvec4 lo(std::numeric_limits<double>::infinity()),
+        hi(-std::numeric_limits<double>::infinity());
+    for (const Box& b : boxes) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
+    return {lo, hi};
+}
+
+Verdict verifyLookup(const Texture& t, const SamplerState& s, glm::dvec3 coord,
+                     std::pair<double, double> lambdaRange, glm::dvec4 result,
+                     const LookupPrecision& p) {
+    for (int c = 0; c < 4; ++c)
+        if (std::isnan(result[c])) return {false, std::numeric_limits<double>::infinity()};
+    const std::vector<Box> boxes = legalBoxes(t, s, coord, lambdaRange, p);
     Verdict v{false, std::numeric_limits<double>::infinity()};
     for (const Box& b : boxes) {
         const glm::dvec4 excess = glm::max(glm::max(b.lo - result, result - b.hi), glm::dvec4(0.0));

@@ -68,4 +68,11 @@ Verdict verifyLookup(const Texture& t, const SamplerState& s, glm::dvec3 coord,
 // finite nonzero x, 0 for x = 0 (the CTS's computeFloatingPointError, up to its last ulp).
 double coordinateError(double x, int bits);
 
+// The per-channel hull of every legal result (before the colour threshold): what a frame's
+// lower/upper bounds hold at a textured pixel. Looser than verifyLookup (a union of boxes).
+std::pair<glm::dvec4, glm::dvec4> legalRange(const Texture& t, const SamplerState& s,
+                                             glm::dvec3 coord,
+                                             std::pair<double, double> lambdaRange,
+                                             const LookupPrecision& p);
+
 }  // namespace texmap::reference

@@ -46,10 +46,17 @@ vec4 lectureBilinearAtLevel(sampler2D t, vec2 uv, int level, int levels) {
     return r;
 }
 
+vec4 lectureNearestAtLevel(sampler2D t, vec2 uv, int level, int levels) {
+    vec4 r = vec4(0.0);
+    for (int l = 0; l < levels; ++l)
+        if (l == level) r = lectureNearest(t, uv, l);
+    return r;
+}
+
 // `levels` is the texture's mip count (passed in, so the clamp does not depend on a query).
 vec4 lectureTrilinear(sampler2D t, vec2 uv, float lambda, int levels) {
     int last = levels - 1;
-    float l = clamp(lambda, 0.0, float(last));
+    float l = lambda > 0.0 ? min(lambda, float(last)) : 0.0;  // NaN -> level 0
     int l0 = int(floor(l));
     int l1 = min(l0 + 1, last);
     return mix(lectureBilinearAtLevel(t, uv, l0, levels), lectureBilinearAtLevel(t, uv, l1, levels),

@@ -30,8 +30,10 @@ TEXMAP_CONST kBindingFrame = 0u;        // uniform FrameUniforms
 TEXMAP_CONST kBindingMaterials = 1u;    // storage buffer MaterialParams[]
 TEXMAP_CONST kBindingEnvironment = 2u;  // sampler2D, latitude-longitude environment
 TEXMAP_CONST kBindingNoiseTables = 3u;  // uniform NoiseTablesGpu (scenes with noise materials)
-// Set 1: a baked noise field, sampled (surface pass) or written (bake pass).
-TEXMAP_CONST kBindingBakedField = 0u;
+// Set 1: the material's own texture (an image, a volume, or a baked noise field, sampled by the
+// surface pass; the bake pass writes the baked field through the same binding).
+TEXMAP_CONST kBindingMaterialTexture = 0u;
+TEXMAP_CONST kBindingBakedField = kBindingMaterialTexture;
 
 // Specialization constant 0 of the noise family (materials/noise.glsl, marble, wood, mottled):
 // a bit mask.

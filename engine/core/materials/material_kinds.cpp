@@ -2,6 +2,7 @@
 #include "../material_kind.h"
 #include "noise_family.h"
 #include "stripes.h"
+#include "texture_materials.h"
 #include "tiles.h"
 
 namespace texmap {
@@ -13,7 +14,9 @@ std::vector<const MaterialKind*> allMaterialKinds() {
     static const NoiseFamilyKind marble(NoiseFamilyKind::Family::Marble);
     static const NoiseFamilyKind wood(NoiseFamilyKind::Family::Wood);
     static const NoiseFamilyKind mottled(NoiseFamilyKind::Family::Mottled);
-    return {&stripes, &tiles, &noise, &marble, &wood, &mottled};
+    static const ImageMaterialKind image;
+    static const VolumeMaterialKind volume;
+    return {&stripes, &tiles, &noise, &marble, &wood, &mottled, &image, &volume};
 }
 
 const MaterialKind* findMaterialKind(std::string_view name) {

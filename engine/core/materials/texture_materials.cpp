@@ -1,0 +1,194 @@
+#include "texture_materials.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "../json_reader.h"
+#include "two_colors.h"
+
+namespace texmap {
+
+namespace {
+
+Status readSampler(const JsonReader& r, MaterialDesc& m, int axes) {
+    TEXMAP_TRY_ASSIGN(m.options["filter"],
+                      r.choice("filter", {"nearest", "bilinear", "trilinear"}, "trilinear"));
+    bool mipmaps;
+    TEXMAP_TRY_ASSIGN(mipmaps, r.boolean("mipmaps", axes == 2));
+    m.options["mipmaps"] = mipmaps ? "true" : "false";
+    TEXMAP_TRY_ASSIGN(m.scalars["lodBias"], r.number("lodBias", 0.0));
+    int anisotropy;
+    TEXMAP_TRY_ASSIGN(anisotropy, r.integer("anisotropy", 1, 1, 16));
+    m.scalars["anisotropy"] = anisotropy;
+    if (anisotropy > 1 && m.options["filter"] == "nearest")
+        return r.errorAt("anisotropy",
+                         "needs filter bilinear or trilinear (anisotropy with nearest filtering "
+                         "stalls lavapipe and is not what a user wants)");
+    const char* axisNames[3] = {"wrapU", "wrapV", "wrapW"};
+    std::vector<std::string> wraps(3, "repeat");
+    if (r.has("wrap")) {
+        const JsonReader w = r.child("wrap");
+        if (w.json().is_string()) {
+            TEXMAP_TRY_ASSIGN(wraps[0], r.choice("wrap", {"repeat", "mirror", "clamp", "border",
+                                                          "mirror-clamp"}));
+            wraps[1] = wraps[2] = wraps[0];
+        } else {
+            TEXMAP_TRY(w.requireArray());
+            if (int(w.size()) != axes)
+                return w.error("expected " + std::to_string(axes) + " wrap modes, one per axis");
+            for (int i = 0; i < axes; ++i) {
+                nlohmann::json wrapper = {{"mode", w.json()[size_t(i)]}};
+                JsonReader one(wrapper, r.file(), w.path() + "[" + std::to_string(i) + "]");
+                TEXMAP_TRY_ASSIGN(wraps[size_t(i)], one.choice("mode", {"repeat", "mirror", "clamp",
+                                                                        "border", "mirror-clamp"}));
+            }
+        }
+    }
+    for (int i = 0; i < 3; ++i) m.options[axisNames[i]] = wraps[size_t(i)];
+    return Ok{};
+}
+
+uint32_t filterCode(const MaterialDesc& m) {
+    const std::string& f = m.option("filter");
+    return f == "nearest" ? 0u : f == "bilinear" ? 1u : 2u;
+}
+
+}  // namespace
+
+bool usesTexture(const MaterialDesc& m) {
+    return m.kind == "image" || m.kind == "volume";
+}
+
+std::string_view ImageMaterialKind::name() const {
+    return "image";
+}
+
+Result<MaterialDesc> ImageMaterialKind::parse(const JsonReader& r) const {
+    TEXMAP_TRY(r.allowOnlyKeys({"kind", "file", "colorspace", "uvScale", "filter", "mipmaps",
+                                "lodBias", "anisotropy", "wrap", "lookup"}));
+    MaterialDesc m;
+    std::string file;
+    TEXMAP_TRY_ASSIGN(file, r.string("file"));
+    std::filesystem::path path(file);
+    if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
+    if (!std::filesystem::is_regular_file(path))
+        return r.errorAt("file", "file not found: " + path.string());
+    m.options["file"] = path.string();
+    TEXMAP_TRY_ASSIGN(m.options["colorspace"], r.choice("colorspace", {"srgb", "linear"}, "srgb"));
+    glm::dvec3 scale(1.0);
+    if (r.has("uvScale")) {
+        const JsonReader s = r.child("uvScale");
+        if (!s.json().is_array() || s.size() != 2 || !s.json()[0].is_number() ||
+            !s.json()[1].is_number())
+            return s.error("expected [su, sv]");
+        scale = glm::dvec3(s.json()[0].get<double>(), s.json()[1].get<double>(), 1.0);
+    }
+    m.scalars["uvScaleU"] = scale.x;
+    m.scalars["uvScaleV"] = scale.y;
+    TEXMAP_TRY(readSampler(r, m, 2));
+    TEXMAP_TRY_ASSIGN(m.options["lookup"], r.choice("lookup", {"hardware", "lecture"}, "hardware"));
+    if (m.option("lookup") == "lecture") {
+        if (m.option("wrapU") != "repeat" || m.option("wrapV") != "repeat")
+            return r.errorAt("lookup", "the lecture's lookup implements REPEAT wrapping only");
+        if (m.scalar("anisotropy") > 1)
+            return r.errorAt("lookup", "the lecture's lookup has no anisotropic filter");
+        // In the fragment pass on lavapipe (Mesa 22.3.6) the written-out lookup over a mip chain
+        // came out black along triangle edges (texelFetch at a per-pixel level; the compute probe
+        // is correct). Until that is understood, the scene path takes level 0 only; the
+        // mip-mapped lecture lookups are tested in engine/gpu/texture_probe_test.cpp.
+        if (m.option("mipmaps") == "true" || m.option("filter") == "trilinear")
+            return r.errorAt(
+                "lookup",
+                "the lecture's lookup in a scene needs \"mipmaps\": false and filter "
+                "nearest or bilinear (see engine/core/materials/texture_materials.cpp)");
+    }
+    return m;
+}
+
+gpu::MaterialParams ImageMaterialKind::pack(const MaterialDesc& m) const {
+    gpu::MaterialParams p{};
+    p.scalars = gpu::vec4(float(m.scalar("uvScaleU")), float(m.scalar("uvScaleV")),
+                          float(m.scalar("lodBias")), 0.0f);
+    p.integers = gpu::uvec4(filterCode(m), 0u, 0u, 0u);  // y: mip levels, filled by the renderer
+    return p;
+}
+
+uint32_t ImageMaterialKind::variant(const MaterialDesc& m) const {
+    return m.option("lookup") == "lecture" ? kLecture : kHardware;
+}
+
+std::string ImageMaterialKind::variantName(uint32_t variant) const {
+    return variant == kLecture ? "lecture's lookup over texelFetch" : "hardware sampler";
+}
+
+void ImageMaterialKind::addFeatures(const MaterialDesc&, SceneFeatures& features) const {
+    features.textures2D = true;
+}
+
+std::string_view VolumeMaterialKind::name() const {
+    return "volume";
+}
+
+Result<MaterialDesc> VolumeMaterialKind::parse(const JsonReader& r) const {
+    TEXMAP_TRY(r.allowOnlyKeys({"kind", "generate", "resolution", "cells", "colors", "scale",
+                                "filter", "mipmaps", "lodBias", "anisotropy", "wrap"}));
+    MaterialDesc m;
+    TEXMAP_TRY_ASSIGN(m.options["generate"], r.choice("generate", {"checker", "rings"}, "checker"));
+    int resolution, cells;
+    TEXMAP_TRY_ASSIGN(resolution, r.integer("resolution", 32, 1, 512));
+    TEXMAP_TRY_ASSIGN(cells, r.integer("cells", 4, 1, 512));
+    m.scalars["resolution"] = resolution;
+    m.scalars["cells"] = cells;
+    if (r.has("colors")) {
+        TEXMAP_TRY(readTwoColors(r, m));
+    } else {
+        m.vectors["color0"] = glm::dvec3(0.05);
+        m.vectors["color1"] = glm::dvec3(0.9, 0.6, 0.2);
+    }
+    TEXMAP_TRY_ASSIGN(m.scalars["scale"], r.number("scale", 1.0));
+    TEXMAP_TRY(readSampler(r, m, 3));
+    return m;
+}
+
+gpu::MaterialParams VolumeMaterialKind::pack(const MaterialDesc& m) const {
+    gpu::MaterialParams p{};
+    p.scalars = gpu::vec4(float(m.scalar("scale")), 0.0f, float(m.scalar("lodBias")), 0.0f);
+    p.integers = gpu::uvec4(filterCode(m), 0u, 0u, 0u);
+    return p;
+}
+
+void VolumeMaterialKind::addFeatures(const MaterialDesc&, SceneFeatures& features) const {
+    features.textures3D = true;
+}
+
+std::vector<uint8_t> generateVolume(const MaterialDesc& m) {
+    const int n = int(m.scalar("resolution")), cells = int(m.scalar("cells"));
+    std::vector<uint8_t> texels(size_t(n) * n * n * 4);
+    uint8_t c[2][3];
+    for (int k = 0; k < 2; ++k)
+        for (int i = 0; i < 3; ++i)
+            c[k][i] = uint8_t(
+                std::lround(255.0 * linearToSrgb(m.vector(k == 0 ? "color0" : "color1")[i])));
+    const bool rings = m.option("generate") == "rings";
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                int which;
+                if (rings) {
+                    const double dx = (x + 0.5) / n - 0.5, dy = (y + 0.5) / n - 0.5,
+                                 dz = (z + 0.5) / n - 0.5;
+                    which =
+                        int(std::floor(2.0 * cells * std::sqrt(dx * dx + dy * dy + dz * dz))) & 1;
+                } else {
+                    which = ((x * cells / n) + (y * cells / n) + (z * cells / n)) & 1;
+                }
+                uint8_t* t = &texels[((size_t(z) * n + y) * n + x) * 4];
+                t[0] = c[which][0];
+                t[1] = c[which][1];
+                t[2] = c[which][2];
+                t[3] = 255;
+            }
+    return texels;
+}
+
+}  // namespace texmap
