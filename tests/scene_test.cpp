@@ -18,10 +18,13 @@ namespace {
 struct SceneCase {
     const char* file;
     int width, height, samplesPerAxis;
+    std::vector<std::string> overrides = {};  // --set values, e.g. a filter mode
+    const char* label = "";
 };
 
 void PrintTo(const SceneCase& c, std::ostream* os) {
-    *os << c.file << " " << c.width << "x" << c.height << " k=" << c.samplesPerAxis;
+    *os << c.file << " " << c.width << "x" << c.height << " k=" << c.samplesPerAxis << " "
+        << c.label;
 }
 
 class SceneMatchesReference : public test::GpuTest,
@@ -30,7 +33,7 @@ class SceneMatchesReference : public test::GpuTest,
 TEST_P(SceneMatchesReference, WithinTolerance) {
     const SceneCase& c = GetParam();
     const std::string path = std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/" + c.file;
-    auto scene = loadScene(path);
+    auto scene = loadScene(path, c.overrides);
     ASSERT_TRUE(scene) << scene.error().message;
 
     auto renderer = Renderer::create(ctx(), compiler(), *scene);
@@ -45,6 +48,8 @@ TEST_P(SceneMatchesReference, WithinTolerance) {
     options.samplesPerAxis = c.samplesPerAxis;
     // The rasterizer snaps vertices to 2^-subPixelPrecisionBits of a pixel; allow 4 times that.
     options.positionTolerance = 4.0 / double(1u << ctx().limits().subPixelPrecisionBits);
+    options.subTexelPrecisionBits = int(ctx().limits().subTexelPrecisionBits);
+    options.mipmapPrecisionBits = int(ctx().limits().mipmapPrecisionBits);
     if (!scene->environment.image.empty()) {
         auto image = loadTextureImage(scene->environment.image, ColorRole::Color);
         ASSERT_TRUE(image) << image.error().message;
@@ -58,10 +63,11 @@ TEST_P(SceneMatchesReference, WithinTolerance) {
     Frame diff;
     auto stats = compareFrames(*actual, *expected, compare, &diff);
     ASSERT_TRUE(stats) << stats.error().message;
-    std::printf("%s %dx%d k=%d\n%s\n", c.file, c.width, c.height, c.samplesPerAxis,
+    std::printf("%s %s %dx%d k=%d\n%s\n", c.file, c.label, c.width, c.height, c.samplesPerAxis,
                 formatStats(*stats, compare).c_str());
     if (stats->failing > 0) {
-        const std::string name = std::filesystem::path(c.file).stem().string() + "_" +
+        const std::string name = std::filesystem::path(c.file).stem().string() +
+                                 (*c.label ? std::string("_") + c.label : std::string()) + "_" +
                                  std::to_string(c.width) + "x" + std::to_string(c.height) + "_k" +
                                  std::to_string(c.samplesPerAxis);
         auto dir =
@@ -73,24 +79,42 @@ TEST_P(SceneMatchesReference, WithinTolerance) {
     EXPECT_LT(stats->discontinuityPixels, size_t(c.width) * c.height / 2);
 }
 
-INSTANTIATE_TEST_SUITE_P(ExampleScenes, SceneMatchesReference,
-                         ::testing::Values(SceneCase{"default.json", 320, 180, 1},
-                                           SceneCase{"stripes_hard.json", 320, 180, 1},
-                                           SceneCase{"stripes_smooth.json", 320, 180, 1},
-                                           SceneCase{"tiles.json", 320, 180, 1},
-                                           SceneCase{"stripes_hard.json", 160, 90, 2},
-                                           SceneCase{"default.json", 640, 360, 1},
-                                           SceneCase{"noise.json", 320, 180, 1},
-                                           SceneCase{"marble_wood.json", 320, 180, 1},
-                                           SceneCase{"noise_far.json", 320, 180, 1}),
-                         [](const auto& param) {
-                             std::string name =
-                                 std::filesystem::path(param.param.file).stem().string() + "_" +
-                                 std::to_string(param.param.width) + "x" +
-                                 std::to_string(param.param.height) + "_k" +
-                                 std::to_string(param.param.samplesPerAxis);
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    ExampleScenes, SceneMatchesReference,
+    ::testing::Values(
+        SceneCase{"default.json", 320, 180, 1}, SceneCase{"stripes_hard.json", 320, 180, 1},
+        SceneCase{"stripes_smooth.json", 320, 180, 1}, SceneCase{"tiles.json", 320, 180, 1},
+        SceneCase{"stripes_hard.json", 160, 90, 2}, SceneCase{"default.json", 640, 360, 1},
+        SceneCase{"noise.json", 320, 180, 1}, SceneCase{"marble_wood.json", 320, 180, 1},
+        SceneCase{"noise_far.json", 320, 180, 1},
+        SceneCase{"filtering.json", 320, 180, 1, {}, "trilinear"},
+        SceneCase{"filtering.json",
+                  320,
+                  180,
+                  1,
+                  {"materials.floor.filter=nearest", "materials.carved.filter=nearest"},
+                  "nearest"},
+        SceneCase{"filtering.json",
+                  320,
+                  180,
+                  1,
+                  {"materials.floor.filter=bilinear", "materials.floor.wrap=mirror"},
+                  "bilinear_mirror"},
+        SceneCase{"filtering.json",
+                  320,
+                  180,
+                  1,
+                  {"materials.floor.lookup=lecture", "materials.floor.mipmaps=false",
+                   "materials.floor.filter=bilinear"},
+                  "lecture"}),
+    [](const auto& param) {
+        const std::string label = param.param.label;
+        std::string name =
+            std::filesystem::path(param.param.file).stem().string() +
+            (label.empty() ? "" : "_" + label) + "_" + std::to_string(param.param.width) + "x" +
+            std::to_string(param.param.height) + "_k" + std::to_string(param.param.samplesPerAxis);
+        return name;
+    });
 
 }  // namespace
 }  // namespace texmap

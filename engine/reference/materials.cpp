@@ -9,7 +9,11 @@
 #include <numbers>
 #include <thread>
 
+#include "core/json_reader.h"
+#include "core/materials/texture_materials.h"
 #include "core/scene.h"
+#include "core/texture_frame.h"
+#include "core/texture_image.h"
 
 namespace texmap::reference {
 
@@ -201,6 +205,25 @@ MaterialEvaluator noiseFamilyEvaluator(
     return e;
 }
 
+// Image and volume materials (engine/core/materials/texture_materials.h).
+TextureLookup imageLookup(const MaterialDesc& m, const SurfaceHit& hit) {
+    const glm::dvec2 scale(m.scalar("uvScaleU"), m.scalar("uvScaleV"));
+    return {glm::dvec3(hit.uv * scale, 0.0), glm::dvec3(hit.dUVdx * scale, 0.0),
+            glm::dvec3(hit.dUVdy * scale, 0.0)};
+}
+
+TextureLookup volumeLookup(const MaterialDesc& m, const SurfaceHit& hit) {
+    const double k = 0.5 * m.scalar("scale");  // the box [-1,1]^3 fills [0,1]^3 at scale 1
+    return {hit.objectPoint * k + 0.5, hit.dPdx * k, hit.dPdy * k};
+}
+
+MaterialValue textureEvaluate(const MaterialDesc& m, const SurfaceHit& hit,
+                              const MaterialInputs& in) {
+    if (!in.texture) return {glm::dvec3(std::numeric_limits<double>::quiet_NaN()), 0};
+    const TextureLookup l = materialTextureLookup(m, hit);
+    return {glm::dvec3(sampleGrad(*in.texture, materialSampler(m), l.coord, l.dx, l.dy)), 0};
+}
+
 // The table: one entry per kind.
 const std::vector<MaterialEvaluator>& evaluators() {
     static const std::vector<MaterialEvaluator> table = {
@@ -215,6 +238,12 @@ const std::vector<MaterialEvaluator>& evaluators() {
                              marbleEvaluate),
         noiseFamilyEvaluator("wood", {"frequency", "amplitude"}, {"axis"}, woodEvaluate),
         noiseFamilyEvaluator("mottled", {"threshold", "softness"}, {}, mottledEvaluate),
+        {"image", {"uvScaleU", "uvScaleV", "lodBias", "anisotropy"}, {}, {}, textureEvaluate},
+        {"volume",
+         {"scale", "resolution", "lodBias", "anisotropy"},
+         {"color0", "color1"},
+         {},
+         textureEvaluate},
     };
     return table;
 }
@@ -369,9 +398,143 @@ BakedField bakeNoiseField(const MaterialDesc& m, const NoiseTables& tables,
     return baked;
 }
 
+SamplerState materialSampler(const MaterialDesc& m) {
+    SamplerState s;
+    const std::string& filter = m.option("filter");
+    s.magFilter = s.minFilter = filter == "nearest" ? Filter::Nearest : Filter::Linear;
+    s.mipmapMode = m.option("mipmaps") != "true" ? MipmapMode::None
+                   : filter == "trilinear"       ? MipmapMode::Linear
+                                                 : MipmapMode::Nearest;
+    auto wrap = [](const std::string& w) {
+        return w == "mirror"         ? Wrap::MirroredRepeat
+               : w == "clamp"        ? Wrap::ClampToEdge
+               : w == "border"       ? Wrap::ClampToBorder
+               : w == "mirror-clamp" ? Wrap::MirrorClampToEdge
+                                     : Wrap::Repeat;
+    };
+    s.wrapU = wrap(m.option("wrapU"));
+    s.wrapV = wrap(m.option("wrapV"));
+    s.wrapW = wrap(m.option("wrapW"));
+    s.lodBias = m.scalar("lodBias");
+    return s;
+}
+
+TextureLookup materialTextureLookup(const MaterialDesc& m, const SurfaceHit& hit) {
+    return m.kind == "image" ? imageLookup(m, hit) : volumeLookup(m, hit);
+}
+
+namespace {
+
+// The GPU's mip chain (engine/gpu/resources.cpp): level l+1 is a linear blit of level l, which
+// samples level l bilinearly (texel centres, clamp to edge) at the destination texel centres
+// scaled into it; sRGB texels are filtered in linear space; each level is stored in 8 bits.
+Texture blitMipChain(TextureLevel level0, Texture::Kind kind, bool srgb, bool eightBit) {
+    auto store = [&](glm::dvec4 v) {
+        if (!eightBit) return v;
+        for (int c = 0; c < 4; ++c) {
+            const bool encoded = srgb && c < 3;
+            const double e =
+                encoded ? linearToSrgb(std::clamp(v[c], 0.0, 1.0)) : std::clamp(v[c], 0.0, 1.0);
+            const double q = std::round(e * 255.0) / 255.0;
+            v[c] = encoded ? srgbToLinear(q) : q;
+        }
+        return v;
+    };
+    Texture t;
+    t.kind = kind;
+    t.levels.push_back(std::move(level0));
+    while (true) {
+        const TextureLevel& src = t.levels.back();
+        if (src.width == 1 && src.height == 1 && src.depth == 1) break;
+        TextureLevel dst;
+        dst.width = std::max(1, src.width / 2);
+        dst.height = std::max(1, src.height / 2);
+        dst.depth = std::max(1, src.depth / 2);
+        dst.texels.resize(size_t(dst.width) * dst.height * dst.depth);
+        auto at = [&](int x, int y, int z) {
+            x = std::clamp(x, 0, src.width - 1);
+            y = std::clamp(y, 0, src.height - 1);
+            z = std::clamp(z, 0, src.depth - 1);
+            return src.texels[(size_t(z) * src.height + y) * src.width + x];
+        };
+        for (int z = 0; z < dst.depth; ++z)
+            for (int y = 0; y < dst.height; ++y)
+                for (int x = 0; x < dst.width; ++x) {
+                    const double u = (x + 0.5) * src.width / dst.width - 0.5;
+                    const double v = (y + 0.5) * src.height / dst.height - 0.5;
+                    const double w = kind == Texture::Kind::Image3D
+                                         ? (z + 0.5) * src.depth / dst.depth - 0.5
+                                         : 0.0;
+                    const int i = int(std::floor(u)), j = int(std::floor(v)),
+                              k = int(std::floor(w));
+                    const double a = u - i, b = v - j, c = w - k;
+                    glm::dvec4 sum(0.0);
+                    for (int dz = 0; dz <= (kind == Texture::Kind::Image3D ? 1 : 0); ++dz)
+                        for (int dy = 0; dy <= 1; ++dy)
+                            for (int dx = 0; dx <= 1; ++dx) {
+                                const double weight =
+                                    (dx ? a : 1 - a) * (dy ? b : 1 - b) *
+                                    (kind == Texture::Kind::Image3D ? (dz ? c : 1 - c) : 1.0);
+                                sum += weight * at(i + dx, j + dy, k + dz);
+                            }
+                    dst.texels[(size_t(z) * dst.height + y) * dst.width + x] = store(sum);
+                }
+        t.levels.push_back(std::move(dst));
+    }
+    return t;
+}
+
+std::shared_ptr<const Texture> loadMaterialTexture(const MaterialDesc& m, std::string& error) {
+    TextureLevel level;
+    bool srgb = true, eightBit = true;
+    Texture::Kind kind = Texture::Kind::Image2D;
+    if (m.kind == "image") {
+        auto image =
+            loadTextureImage(m.option("file"),
+                             m.option("colorspace") == "srgb" ? ColorRole::Color : ColorRole::Data);
+        if (!image) {
+            error = image.error().message;
+            return nullptr;
+        }
+        const Frame f = textureToLinearFrame(*image);
+        level.width = f.width;
+        level.height = f.height;
+        for (const glm::vec4& v : f.rgba) level.texels.push_back(glm::dvec4(v));
+        srgb = image->format == TexelFormat::Rgba8Srgb;
+        eightBit = image->format != TexelFormat::Rgba32Float;
+    } else {
+        kind = Texture::Kind::Image3D;
+        const int n = int(m.scalar("resolution"));
+        level.width = level.height = level.depth = n;
+        const std::vector<uint8_t> bytes = generateVolume(m);
+        for (size_t i = 0; i < bytes.size(); i += 4)
+            level.texels.push_back(
+                glm::dvec4(srgbToLinear(bytes[i] / 255.0), srgbToLinear(bytes[i + 1] / 255.0),
+                           srgbToLinear(bytes[i + 2] / 255.0), bytes[i + 3] / 255.0));
+    }
+    if (m.option("mipmaps") != "true") {
+        Texture t;
+        t.kind = kind;
+        t.levels.push_back(std::move(level));
+        return std::make_shared<const Texture>(std::move(t));
+    }
+    return std::make_shared<const Texture>(blitMipChain(std::move(level), kind, srgb, eightBit));
+}
+
+}  // namespace
+
 MaterialContext MaterialContext::create(const Scene& scene, int threads) {
     MaterialContext context;
     context.baked.resize(scene.materials.size());
+    context.textures.resize(scene.materials.size());
+    {
+        std::vector<bool> usedByObject(scene.materials.size(), false);
+        for (const SceneObject& o : scene.objects)
+            if (o.material < usedByObject.size()) usedByObject[o.material] = true;
+        for (size_t i = 0; i < scene.materials.size(); ++i)
+            if (usedByObject[i] && usesTexture(scene.materials[i]) && context.error.empty())
+                context.textures[i] = loadMaterialTexture(scene.materials[i], context.error);
+    }
     std::vector<bool> used(scene.materials.size(), false);
     for (const SceneObject& o : scene.objects)
         if (o.material < used.size()) used[o.material] = true;
@@ -396,6 +559,7 @@ MaterialInputs MaterialContext::inputs(size_t material) const {
     MaterialInputs in;
     in.noise = noise.get();
     if (material < baked.size()) in.baked = baked[material].get();
+    if (material < textures.size()) in.texture = textures[material].get();
     return in;
 }
 

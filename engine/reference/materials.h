@@ -3,6 +3,8 @@
 // A new kind adds one evaluate function and one entry in the table in materials.cpp.
 #pragma once
 
+#include "sampler.h"
+
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <initializer_list>
@@ -32,6 +34,8 @@ struct SurfaceHit {
     // triangle. Zero: no footprint (every octave kept); infinite: the differential ray was
     // parallel to the plane or met it behind the camera (every octave faded out).
     glm::dvec3 dPdx{0.0}, dPdy{0.0};
+    // The mesh UV at the point and its change per sample step (the same ray differentials).
+    glm::dvec2 uv{0.0}, dUVdx{0.0}, dUVdy{0.0};
 };
 
 // A noise field sampled at the texel centres of an N^3 grid over a box in noise space (q), looked
@@ -52,7 +56,17 @@ struct BakedField {
 struct MaterialInputs {
     const NoiseTables* noise = nullptr;
     const BakedField* baked = nullptr;  // only for a noise material with "strategy": "baked"
+    const Texture* texture = nullptr;   // only for image and volume materials
 };
+
+// The sampler state an image or volume material asks for
+// (engine/core/materials/texture_materials.h).
+SamplerState materialSampler(const MaterialDesc& m);
+// The coordinate (and its derivatives) an image or volume material samples at.
+struct TextureLookup {
+    glm::dvec3 coord{0.0}, dx{0.0}, dy{0.0};
+};
+TextureLookup materialTextureLookup(const MaterialDesc& m, const SurfaceHit& hit);
 
 // The per-render data of the materials: the noise tables (makeNoiseTables(scene.noiseSeed), built
 // only if some material used by an object needs them) and one baked field per baked noise
@@ -60,6 +74,10 @@ struct MaterialInputs {
 struct MaterialContext {
     std::shared_ptr<const NoiseTables> noise;
     std::vector<std::shared_ptr<const BakedField>> baked;  // indexed like Scene::materials
+    // Image and volume materials' textures with the mip chain the GPU makes (linear blits of the
+    // level above, sRGB filtered in linear space, each level rounded to 8 bits), by material.
+    std::vector<std::shared_ptr<const Texture>> textures;
+    std::string error;  // a texture that could not be loaded
 
     // Preconditions: every material used by an object passes checkMaterial. The bakes run on
     // `threads` std::threads (<= 1: the calling thread); the values do not depend on it.

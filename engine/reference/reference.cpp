@@ -8,6 +8,8 @@
 #include <string>
 #include <thread>
 
+#include "core/materials/texture_materials.h"
+#include "lookup_verifier.h"
 #include "materials.h"
 #include "parallel.h"
 
@@ -141,6 +143,7 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
     if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
     tracer.materialContext_ =
         std::make_shared<const MaterialContext>(MaterialContext::create(scene, threads));
+    if (!tracer.materialContext_->error.empty()) return makeError(tracer.materialContext_->error);
     return tracer;
 }
 
@@ -282,8 +285,36 @@ Sample Tracer::shade(const glm::dvec3& direction, const RayDifferential* differe
         sample.dPdx = glm::dvec3(*objectFootprint, 0.0, 0.0);
         sample.dPdy = glm::dvec3(0.0);
     }
+    // Mesh UV and its differentials: barycentric interpolation at the hit, and at the
+    // differential rays' points on the triangle's plane (UV is affine in the plane).
+    const glm::dvec2 uv0(mesh.uvs[index[0]]), uv1(mesh.uvs[index[1]]), uv2(mesh.uvs[index[2]]);
+    sample.uv = b.x * uv0 + b.y * uv1 + b.z * uv2;
+    glm::dvec2 dUVdx(0.0), dUVdy(0.0);
+    if (differential && !objectFootprint) {
+        // Object-space offsets, so the triangle's own (object-space) edges serve.
+        const glm::dvec3 e1 =
+            glm::dvec3(mesh.positions[index[1]]) - glm::dvec3(mesh.positions[index[0]]);
+        const glm::dvec3 e2 =
+            glm::dvec3(mesh.positions[index[2]]) - glm::dvec3(mesh.positions[index[0]]);
+        const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+        const double denominator = d11 * d22 - d12 * d12;
+        auto uvChange = [&](const glm::dvec3& offset) {
+            if (!isFinite(offset) || denominator == 0.0)
+                return glm::dvec2(std::numeric_limits<double>::infinity());
+            const double a = glm::dot(offset, e1), c = glm::dot(offset, e2);
+            const double beta = (d22 * a - d12 * c) / denominator,
+                         gamma = (d11 * c - d12 * a) / denominator;
+            return beta * (uv1 - uv0) + gamma * (uv2 - uv0);
+        };
+        dUVdx = uvChange(sample.dPdx);
+        dUVdy = uvChange(sample.dPdy);
+    }
+    sample.dUVdx = dUVdx;
+    sample.dUVdy = dUVdy;
     const MaterialValue value =
-        evaluateMaterial(material, SurfaceHit{sample.objectPoint, sample.dPdx, sample.dPdy},
+        evaluateMaterial(material,
+                         SurfaceHit{sample.objectPoint, sample.dPdx, sample.dPdy, sample.uv,
+                                    sample.dUVdx, sample.dUVdy},
                          materialContext_->inputs(object.material));
     sample.albedo = value.albedo;
     // Lambert without shadows: albedo * (ambient + sum max(0, n.L) E).
@@ -302,6 +333,7 @@ Sample Tracer::shade(const glm::dvec3& direction, const RayDifferential* differe
         }
         irradiance += std::max(0.0, glm::dot(sample.normal, l)) * e;
     }
+    sample.irradiance = irradiance;
     sample.color = sample.albedo * irradiance;
     sample.region = hitRegion(hit->object, mesh.groups[hit->triangle], value.region);
     return sample;
@@ -406,6 +438,82 @@ void addFootprintBounds(const Tracer& tracer, const Scene& scene, const Options&
     parallelFor(height, threads, boundRow);
 }
 
+// Textured materials: the GPU's LOD comes from finite-difference derivatives (per 2x2 quad on
+// lavapipe), so, as the CTS does, the LOD interval is the union of the spec's interval over the
+// sample and its 8 neighbours on the same material, widened by 2^-mipmapPrecisionBits; the legal
+// texel values over it (sub-texel precision included, lookup_verifier.h legalRange) times the
+// sample's irradiance widen lower/upper. Anisotropic materials are implementation-defined and are
+// only checked differentially (tests/antialias_test.cpp), so they get the hull over a LOD interval
+// reaching down by log2(maxAnisotropy).
+void addTextureBounds(const Tracer& tracer, const Scene& scene, const Options& options,
+                      Frame& frame, int threads) {
+    bool any = false;
+    for (const SceneObject& o : scene.objects)
+        any = any || usesTexture(scene.materials[o.material]);
+    if (!any) return;
+    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+    LookupPrecision precision;
+    precision.subTexelBits = options.subTexelPrecisionBits;
+    precision.mipmapBits = options.mipmapPrecisionBits;
+    precision.colorThreshold = glm::dvec4(0.0);
+    auto boundRow = [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            glm::dvec3 lowSum(0.0), highSum(0.0);
+            bool widened = false;
+            for (int j = 0; j < k; ++j)
+                for (int i = 0; i < k; ++i) {
+                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
+                    const Sample centre = tracer.trace(px, py, width, height, k);
+                    glm::dvec3 low = centre.color, high = centre.color;
+                    const MaterialDesc* m =
+                        centre.hit ? &scene.materials[scene.objects[centre.object].material]
+                                   : nullptr;
+                    const Texture* texture =
+                        m && usesTexture(*m) ? tracer.materialContext()
+                                                   .inputs(scene.objects[centre.object].material)
+                                                   .texture
+                                             : nullptr;
+                    if (texture) {
+                        const SamplerState s = materialSampler(*m);
+                        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+                        for (int dy = -1; dy <= 1; ++dy)
+                            for (int dx = -1; dx <= 1; ++dx) {
+                                const Sample n = tracer.trace(
+                                    px + double(dx) / k, py + double(dy) / k, width, height, k);
+                                if (!n.hit || scene.objects[n.object].material !=
+                                                  scene.objects[centre.object].material)
+                                    continue;
+                                const TextureLookup l = materialTextureLookup(
+                                    *m, SurfaceHit{n.objectPoint, n.dPdx, n.dPdy, n.uv, n.dUVdx,
+                                                   n.dUVdy});
+                                const auto interval = lodInterval(*texture, s, l.dx, l.dy);
+                                lo = std::min(lo, interval.first);
+                                hi = std::max(hi, interval.second);
+                            }
+                        if (m->scalar("anisotropy") > 1.0) lo -= std::log2(m->scalar("anisotropy"));
+                        const TextureLookup l = materialTextureLookup(
+                            *m, SurfaceHit{centre.objectPoint, centre.dPdx, centre.dPdy, centre.uv,
+                                           centre.dUVdx, centre.dUVdy});
+                        const auto range = legalRange(
+                            *texture, s, l.coord, widenLodRange({lo, hi}, precision), precision);
+                        low = glm::min(low, glm::dvec3(range.first) * centre.irradiance);
+                        high = glm::max(high, glm::dvec3(range.second) * centre.irradiance);
+                    }
+                    widened = widened || low != high;
+                    lowSum += low;
+                    highSum += high;
+                }
+            if (!widened) continue;
+            const size_t p = size_t(y) * width + x;
+            for (int c = 0; c < 3; ++c) {
+                frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
+                frame.upper[p][c] = std::max(frame.upper[p][c], float(highSum[c] / double(k * k)));
+            }
+        }
+    };
+    parallelFor(height, threads, boundRow);
+}
+
 }  // namespace
 
 Result<Frame> render(const Scene& scene, const Options& options) {
@@ -454,6 +562,7 @@ Result<Frame> render(const Scene& scene, const Options& options) {
             frame.upper = frame.rgba;
         }
         addFootprintBounds(tracer, scene, options, frame, threads);
+        addTextureBounds(tracer, scene, options, frame, threads);
     }
     return frame;
 }

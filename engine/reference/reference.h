@@ -41,6 +41,9 @@ struct Options {
     // is evaluated over footprintInterval() (the GPU's possible derivatives) and its extremes go
     // into lower/upper. Off: the bounds follow positionTolerance only.
     bool footprintBounds = true;
+    // The device's precision for textured materials' bounds (VkPhysicalDeviceLimits).
+    int subTexelPrecisionBits = 8;
+    int mipmapPrecisionBits = 4;
 };
 
 // Renders the scene: linear RGBA (alpha 1) and a region id per pixel. The result is the same,
@@ -60,6 +63,8 @@ struct Sample {
     glm::dvec3 worldPoint{0.0};
     glm::dvec3 normal{0.0};  // world-space shading normal, unit
     glm::dvec3 albedo{0.0};
+    glm::dvec2 uv{0.0}, dUVdx{0.0}, dUVdy{0.0};  // mesh UV and its change per sample step
+    glm::dvec3 irradiance{0.0};                  // colour = albedo * irradiance
     // Object-space footprint (SurfaceHit::dPdx/dPdy): zero without ray differentials, infinite
     // where a differential ray is parallel to the triangle's plane or meets it behind the camera.
     glm::dvec3 dPdx{0.0}, dPdy{0.0};

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_filtering.h"
 #include "core/compare.h"
 #include "core/scene.h"
 #include "core/texture_frame.h"
@@ -35,6 +36,7 @@ const char* kUsage = R"(usage:
   texmap explain SCENE [common options]
   texmap devices
   texmap bench noise [--size WxH] [--device D]   (benchmark; validation off unless --validate)
+  texmap bench filtering [--size WxH] [--device D]   (WxH lookups, default 2048x2048; likewise)
 common options:
   --device NAME|INDEX   Vulkan device (default: the CPU device, lavapipe, else the first)
   --validate            require VK_LAYER_KHRONOS_validation (default: on when installed)
@@ -429,10 +431,21 @@ int main(int argc, char** argv) {
     if (command == "explain") return commandExplain(*args);
     if (command == "devices") return commandDevices();
     if (command == "bench") {
-        if (args->positional.size() != 1 || args->positional[0] != "noise")
-            return fail("bench takes one benchmark name: noise\n" + std::string(kUsage),
-                        kExitUsage);
-        return commandBenchNoise(*args);
+        if (args->positional.size() != 1 ||
+            (args->positional[0] != "noise" && args->positional[0] != "filtering"))
+            return fail(
+                "bench takes one benchmark name: noise or filtering\n" + std::string(kUsage),
+                kExitUsage);
+        if (args->positional[0] == "noise") return commandBenchNoise(*args);
+        Args a = *args;
+        if (a.validate == -1) a.validate = 0;  // the layer's overhead is not part of the figure
+        if (a.width == 1280 && a.height == 720) a.width = a.height = 2048;
+        auto gpu = openGpu(a);
+        if (!gpu) return fail(gpu.error().message);
+        printDevice(*gpu->context);
+        if (int status = commandBenchFiltering(*gpu->context, *gpu->compiler, a.width, a.height))
+            return status;
+        return checkValidation(*gpu->context);
     }
     return fail("unknown command \"" + command + "\"\n" + kUsage, kExitUsage);
 }
