@@ -106,7 +106,15 @@ INSTANTIATE_TEST_SUITE_P(
                   1,
                   {"materials.floor.lookup=lecture", "materials.floor.mipmaps=false",
                    "materials.floor.filter=bilinear"},
-                  "lecture"}),
+                  "lecture_level0"},
+        // The lecture's lookup with a mip chain in a scene: see texture_materials.cpp.
+        SceneCase{"filtering.json",
+                  320,
+                  180,
+                  1,
+                  {"materials.floor.lookup=lecture", "materials.floor.mipmaps=false",
+                   "materials.floor.filter=nearest"},
+                  "lecture_nearest_level0"}),
     [](const auto& param) {
         const std::string label = param.param.label;
         std::string name =

@@ -148,38 +148,46 @@ std::vector<ProbeLookup> randomLookups(int count, uint32_t seed, float lo, float
     return out;
 }
 
-// Every filter x every wrap mode, magnified and minified, coordinates beyond [0, 1], on
-// non-power-of-two sizes and 1x1.
-TEST_F(TextureLookups, EveryFilterAndWrapMode2D) {
-    const std::pair<uint32_t, uint32_t> sizes[] = {{1, 1}, {3, 7}, {31, 55}, {127, 99}};
+// Every filter x every wrap mode, magnified and minified, coordinates beyond [0, 1], one test per
+// size: non-power-of-two sizes and 1x1.
+class TextureLookupSizes : public TextureLookups,
+                           public ::testing::WithParamInterface<std::pair<uint32_t, uint32_t>> {};
+
+TEST_P(TextureLookupSizes, EveryFilterAndWrapMode2D) {
+    const auto [w, h] = GetParam();
     int total = 0, illegal = 0;
-    for (const auto& [w, h] : sizes) {
-        const ref::Texture t = upload(ImageKind::Image2D, w, h, 1, true, w * 131 + h);
-        for (const Filtering& f : kFilterings)
-            for (const auto& [vkWrap, refWrap] : kWraps) {
-                if (vkWrap == VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE &&
-                    !ctx().mirrorClampToEdge())
-                    continue;
-                ProbeSampler s;
-                s.magFilter = f.mag;
-                s.minFilter = f.min;
-                s.mipmapMode = f.mip;
-                s.wrapU = s.wrapV = vkWrap;
-                const auto lookups =
-                    randomLookups(256, w + h, -1.5f, 2.5f, {-1.0f, 0.0f, 0.4f, 1.3f, 2.7f}, false);
-                const std::string label = std::string(f.name) + " " + std::to_string(w) + "x" +
-                                          std::to_string(h) + " wrap " +
-                                          std::to_string(int(refWrap));
-                illegal += countIllegal(ProbeMode::Lod2D, s, t, lookups, label.c_str());
-                total += int(lookups.size());
-            }
-    }
+    const ref::Texture t = upload(ImageKind::Image2D, w, h, 1, true, w * 131 + h);
+    for (const Filtering& f : kFilterings)
+        for (const auto& [vkWrap, refWrap] : kWraps) {
+            if (vkWrap == VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE &&
+                !ctx().mirrorClampToEdge())
+                continue;
+            ProbeSampler s;
+            s.magFilter = f.mag;
+            s.minFilter = f.min;
+            s.mipmapMode = f.mip;
+            s.wrapU = s.wrapV = vkWrap;
+            const auto lookups =
+                randomLookups(256, w + h, -1.5f, 2.5f, {-1.0f, 0.0f, 0.4f, 1.3f, 2.7f}, false);
+            const std::string label = std::string(f.name) + " " + std::to_string(w) + "x" +
+                                      std::to_string(h) + " wrap " + std::to_string(int(refWrap));
+            illegal += countIllegal(ProbeMode::Lod2D, s, t, lookups, label.c_str());
+            total += int(lookups.size());
+        }
     std::printf(
-        "2D: %d lookups, %d outside the legal set (subTexelPrecisionBits %d, mipmapPrecisionBits "
-        "%d)\n",
-        total, illegal, precision_.subTexelBits, precision_.mipmapBits);
+        "%ux%u: %d lookups, %d outside the legal set (subTexelPrecisionBits %d, "
+        "mipmapPrecisionBits %d)\n",
+        w, h, total, illegal, precision_.subTexelBits, precision_.mipmapBits);
     EXPECT_EQ(illegal, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Sizes, TextureLookupSizes,
+                         ::testing::Values(std::make_pair(1u, 1u), std::make_pair(3u, 7u),
+                                           std::make_pair(31u, 55u), std::make_pair(127u, 99u)),
+                         [](const auto& param) {
+                             return std::to_string(param.param.first) + "x" +
+                                    std::to_string(param.param.second);
+                         });
 
 TEST_F(TextureLookups, GradientsSelectTheLodInterval) {
     const ref::Texture t = upload(ImageKind::Image2D, 64, 48, 1, true, 5);

@@ -8,15 +8,14 @@
 #ifndef TEXMAP_LECTURE_SAMPLING_GLSL
 #define TEXMAP_LECTURE_SAMPLING_GLSL
 
+#extension GL_KHR_shader_subgroup_vote : require
+#extension GL_KHR_shader_subgroup_ballot : require
+
 int lectureNearestIndex(float u, int w) {
     float f = u - floor(u);
     return min(int(floor(f * float(w))), w - 1);
 }
 
-int lectureWrap(int i, int w) {
-    int r = i % w;  // GLSL % of a negative int is undefined: fix the sign by hand
-    return r < 0 ? r + w : r;
-}
 
 vec4 lectureNearest(sampler2D t, vec2 uv, int level) {
     ivec2 size = textureSize(t, level);
@@ -29,8 +28,11 @@ vec4 lectureBilinear(sampler2D t, vec2 uv, int level) {
     vec2 base = floor(x);
     vec2 a = x - base;
     ivec2 i0 = ivec2(base);
-    int x0 = lectureWrap(i0.x, size.x), x1 = lectureWrap(i0.x + 1, size.x);
-    int y0 = lectureWrap(i0.y, size.y), y1 = lectureWrap(i0.y + 1, size.y);
+    // u - floor(u) is in [0, 1), so i0 is in [-1, w - 1] and i0 + 1 in [0, w]: the REPEAT wrap
+    // of each neighbour is a single select, no division (u - floor(u) may round to 1.0, giving
+    // i0 = w - 1 and i0 + 1 = w, which wraps to 0 as it should).
+    int x0 = i0.x < 0 ? size.x - 1 : min(i0.x, size.x - 1), x1 = i0.x + 1 >= size.x ? 0 : i0.x + 1;
+    int y0 = i0.y < 0 ? size.y - 1 : min(i0.y, size.y - 1), y1 = i0.y + 1 >= size.y ? 0 : i0.y + 1;
     vec4 bottom = mix(texelFetch(t, ivec2(x0, y0), level), texelFetch(t, ivec2(x1, y0), level), a.x);
     vec4 top = mix(texelFetch(t, ivec2(x0, y1), level), texelFetch(t, ivec2(x1, y1), level), a.x);
     return mix(bottom, top, a.y);
@@ -40,6 +42,8 @@ vec4 lectureBilinear(sampler2D t, vec2 uv, int level) {
 // runs together (measured: TextureLookups.LectureLevelsMayDifferPerLookup), so the level is
 // reached by a loop whose counter is the same in every lane.
 vec4 lectureBilinearAtLevel(sampler2D t, vec2 uv, int level, int levels) {
+    // Fast path: every lane of the subgroup wants the same level (the usual case).
+    if (subgroupAllEqual(level)) return lectureBilinear(t, uv, subgroupBroadcastFirst(level));
     vec4 r = vec4(0.0);
     for (int l = 0; l < levels; ++l)
         if (l == level) r = lectureBilinear(t, uv, l);
@@ -47,6 +51,7 @@ vec4 lectureBilinearAtLevel(sampler2D t, vec2 uv, int level, int levels) {
 }
 
 vec4 lectureNearestAtLevel(sampler2D t, vec2 uv, int level, int levels) {
+    if (subgroupAllEqual(level)) return lectureNearest(t, uv, subgroupBroadcastFirst(level));
     vec4 r = vec4(0.0);
     for (int l = 0; l < levels; ++l)
         if (l == level) r = lectureNearest(t, uv, l);

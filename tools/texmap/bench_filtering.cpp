@@ -25,6 +25,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/scene.h"
+#include "gpu/renderer.h"
 #include "gpu/texture_probe.h"
 #include "reference/parallel.h"
 #include "reference/sampler.h"
@@ -516,8 +518,44 @@ Status runBench(Context& ctx, ShaderCompiler& compiler, int width, int height) {
 
 }  // namespace
 
+// Whole frames of assets/scenes/filtering.json at 1280x720, trilinear beside nearest and bilinear:
+// GPU time from timestamps, best of 5 warm frames. (Anisotropic 4x is left out: on lavapipe one
+// such frame took 71 s, the horizon's footprints are huge.)
+Status frameTimes(Context& ctx, ShaderCompiler& compiler) {
+    const std::string path = std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/filtering.json";
+    std::printf("\nwhole frame: %s at 1280x720, GPU time of the draws (best of 5 warm frames)\n",
+                path.c_str());
+    const std::pair<const char*, std::vector<std::string>> variants[] = {
+        {"nearest", {"materials.floor.filter=nearest", "materials.carved.filter=nearest"}},
+        {"bilinear", {"materials.floor.filter=bilinear"}},
+        {"trilinear", {}},
+    };
+    double nearestMs = 0;
+    for (const auto& [name, overrides] : variants) {
+        TEXMAP_TRY_ASSIGN(Scene scene, loadScene(path, overrides));
+        TEXMAP_TRY_ASSIGN(std::unique_ptr<Renderer> renderer,
+                          Renderer::create(ctx, compiler, scene));
+        double best = 1e30, cold = 0;
+        for (int i = 0; i < 6; ++i) {
+            RenderTimings t;
+            TEXMAP_TRY(renderer->render({1280, 720, 1}, &t).ok()
+                           ? Status(Ok{})
+                           : Status(makeError("render failed")));
+            if (i == 0)
+                cold = t.gpuMs;
+            else
+                best = std::min(best, t.gpuMs);
+        }
+        if (std::string(name) == "nearest") nearestMs = best;
+        std::printf("  %-28s %8.2f ms   (x %.2f of nearest; cold %.1f ms)\n", name, best,
+                    nearestMs > 0 ? best / nearestMs : 0.0, cold);
+    }
+    return Ok{};
+}
+
 int commandBenchFiltering(Context& ctx, ShaderCompiler& compiler, int gridWidth, int gridHeight) {
-    const Status status = runBench(ctx, compiler, gridWidth, gridHeight);
+    Status status = runBench(ctx, compiler, gridWidth, gridHeight);
+    if (status) status = frameTimes(ctx, compiler);
     if (!status) {
         std::fprintf(stderr, "texmap: bench filtering: %s\n", status.error().message.c_str());
         return 1;

@@ -93,9 +93,10 @@ Result<MaterialDesc> ImageMaterialKind::parse(const JsonReader& r) const {
         if (m.scalar("anisotropy") > 1)
             return r.errorAt("lookup", "the lecture's lookup has no anisotropic filter");
         // In the fragment pass on lavapipe (Mesa 22.3.6) the written-out lookup over a mip chain
-        // came out black along triangle edges (texelFetch at a per-pixel level; the compute probe
-        // is correct). Until that is understood, the scene path takes level 0 only; the
-        // mip-mapped lecture lookups are tested in engine/gpu/texture_probe_test.cpp.
+        // came out black (all zero) at a few pixels where the 2x2 quads' level differs inside a
+        // subgroup, in the loop that reaches a per-pixel level with a uniform counter (the same
+        // code is correct in the compute probe). Until that is understood, the scene path takes
+        // level 0 only; the mip-mapped lecture lookups are tested in texture_probe_test.cpp.
         if (m.option("mipmaps") == "true" || m.option("filter") == "trilinear")
             return r.errorAt(
                 "lookup",
