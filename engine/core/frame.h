@@ -3,9 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-#include <glm/glm.hpp>
 
 #include "result.h"
 
@@ -37,8 +37,8 @@ struct Frame {
 
 // Writes .png (sRGB-encoded 8-bit, IEC 61966-2-1) or .exr (linear half float; the region ids, if
 // any, as an extra 32-bit float channel "region"; with bounds, everything as 32-bit float plus
-// channels lower.R, lower.G, lower.B, upper.R, upper.G, upper.B). Writes to a temporary file and renames it, so a
-// failure leaves no partial output.
+// channels lower.R, lower.G, lower.B, upper.R, upper.G, upper.B). Writes to a temporary file and
+// renames it, so a failure leaves no partial output.
 Status writeFrame(const std::string& path, const Frame& frame);
 // Reads .png/.jpg (decoded from sRGB to linear) or .exr/.hdr (linear), with "region" and the
 // bounds channels if present.

@@ -118,7 +118,8 @@ Result<std::vector<std::vector<uint8_t>>> TextureProbe::setTexture(
 }
 
 Result<std::vector<glm::vec4>> TextureProbe::run(ProbeMode mode, const ProbeSampler& s,
-                                                 const std::vector<ProbeLookup>& lookups, double* gpuMs) {
+                                                 const std::vector<ProbeLookup>& lookups,
+                                                 double* gpuMs) {
     Impl& p = *impl_;
     if (s.anisotropy > 0.0f && (s.magFilter != VK_FILTER_LINEAR || s.minFilter != VK_FILTER_LINEAR))
         return makeError(
@@ -194,7 +195,8 @@ Result<std::vector<glm::vec4>> TextureProbe::run(ProbeMode mode, const ProbeSamp
     TEXMAP_TRY(p.ctx.submitAndWait(cmd));
     if (gpuMs) {
         uint64_t stamps[2] = {};
-        TEXMAP_VK(vkGetQueryPoolResults(p.ctx.device(), p.queries, 0, 2, sizeof stamps, stamps, sizeof(uint64_t),
+        TEXMAP_VK(vkGetQueryPoolResults(p.ctx.device(), p.queries, 0, 2, sizeof stamps, stamps,
+                                        sizeof(uint64_t),
                                         VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
         *gpuMs = double(stamps[1] - stamps[0]) * p.ctx.limits().timestampPeriod * 1e-6;
     }

@@ -54,7 +54,8 @@ class TextureProbe {
     // `gpuMs`, if given, receives the dispatch's GPU time (timestamps around it). The first run
     // of a mode includes lavapipe's JIT: time a second run.
     Result<std::vector<glm::vec4>> run(ProbeMode mode, const ProbeSampler& sampler,
-                                       const std::vector<ProbeLookup>& lookups, double* gpuMs = nullptr);
+                                       const std::vector<ProbeLookup>& lookups,
+                                       double* gpuMs = nullptr);
 
   private:
     struct Impl;
