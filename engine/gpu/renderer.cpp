@@ -54,6 +54,20 @@ struct Target {
     Buffer readback;
 };
 
+// One descriptor of a set: a buffer or an image (the other pointer null).
+VkWriteDescriptorSet descriptorWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                     const VkDescriptorBufferInfo* buffer,
+                                     const VkDescriptorImageInfo* image) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set;
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = type;
+    w.pBufferInfo = buffer;
+    w.pImageInfo = image;
+    return w;
+}
+
 VkFormat vulkanFormat(TexelFormat f) {
     switch (f) {
         case TexelFormat::Rgba8Srgb:
@@ -481,79 +495,50 @@ struct Renderer::Impl {
         VkDescriptorPool rawPool = VK_NULL_HANDLE;
         TEXMAP_VK(vkCreateDescriptorPool(ctx.device(), &poolInfo, nullptr, &rawPool));
         descriptorPool = UniqueDescriptorPool(ctx.device(), rawPool);
-        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        alloc.descriptorPool = rawPool;
-        alloc.descriptorSetCount = 1;
-        alloc.pSetLayouts = &rawLayout;
-        TEXMAP_VK(vkAllocateDescriptorSets(ctx.device(), &alloc, &descriptorSet));
+        TEXMAP_TRY_ASSIGN(descriptorSet, allocateSet(rawLayout));
 
-        VkDescriptorBufferInfo frameInfo{frameUniforms.buffer, 0, VK_WHOLE_SIZE};
-        VkDescriptorBufferInfo materialInfo{materials.buffer, 0, VK_WHOLE_SIZE};
+        const VkDescriptorBufferInfo frameInfo{frameUniforms.buffer, 0, VK_WHOLE_SIZE};
+        const VkDescriptorBufferInfo materialInfo{materials.buffer, 0, VK_WHOLE_SIZE};
+        const VkDescriptorBufferInfo noiseInfo{noiseTables.buffer, 0, VK_WHOLE_SIZE};
         VkDescriptorImageInfo envInfo{};
-        std::vector<VkWriteDescriptorSet> writes(2, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
-        writes[0].dstSet = descriptorSet;
-        writes[0].dstBinding = gpu::kBindingFrame;
-        writes[0].descriptorCount = 1;
-        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        writes[0].pBufferInfo = &frameInfo;
-        writes[1].dstSet = descriptorSet;
-        writes[1].dstBinding = gpu::kBindingMaterials;
-        writes[1].descriptorCount = 1;
-        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[1].pBufferInfo = &materialInfo;
-        VkDescriptorBufferInfo noiseInfo{noiseTables.buffer, 0, VK_WHOLE_SIZE};
-        if (noiseTables.buffer) {
-            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            w.dstSet = descriptorSet;
-            w.dstBinding = gpu::kBindingNoiseTables;
-            w.descriptorCount = 1;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-            w.pBufferInfo = &noiseInfo;
-            writes.push_back(w);
-        }
+        std::vector<VkWriteDescriptorSet> writes = {
+            descriptorWrite(descriptorSet, gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                            &frameInfo, nullptr),
+            descriptorWrite(descriptorSet, gpu::kBindingMaterials,
+                            VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materialInfo, nullptr)};
+        if (noiseTables.buffer)
+            writes.push_back(descriptorWrite(descriptorSet, gpu::kBindingNoiseTables,
+                                             VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &noiseInfo,
+                                             nullptr));
         std::vector<VkDescriptorImageInfo> bakedInfos;
         bakedInfos.reserve(2 * baked.size() + textures.size());
         for (MaterialTexture& t : textures) {
             TEXMAP_TRY_ASSIGN(t.set, allocateSet(bakedReadLayout));
             bakedInfos.push_back(
                 {t.sampler, t.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            w.dstSet = t.set;
-            w.dstBinding = gpu::kBindingMaterialTexture;
-            w.descriptorCount = 1;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            w.pImageInfo = &bakedInfos.back();
-            writes.push_back(w);
+            writes.push_back(descriptorWrite(t.set, gpu::kBindingMaterialTexture,
+                                             VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr,
+                                             &bakedInfos.back()));
         }
         for (BakedField& f : baked) {
             TEXMAP_TRY_ASSIGN(f.readSet, allocateSet(bakedReadLayout));
             TEXMAP_TRY_ASSIGN(f.writeSet, allocateSet(bakedWriteLayout));
             bakedInfos.push_back(
                 {bakedSampler, f.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-            VkWriteDescriptorSet r{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            r.dstSet = f.readSet;
-            r.dstBinding = gpu::kBindingBakedField;
-            r.descriptorCount = 1;
-            r.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            r.pImageInfo = &bakedInfos.back();
-            writes.push_back(r);
+            writes.push_back(descriptorWrite(f.readSet, gpu::kBindingBakedField,
+                                             VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr,
+                                             &bakedInfos.back()));
             bakedInfos.push_back({VK_NULL_HANDLE, f.image.view, VK_IMAGE_LAYOUT_GENERAL});
-            VkWriteDescriptorSet w = r;
-            w.dstSet = f.writeSet;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-            w.pImageInfo = &bakedInfos.back();
-            writes.push_back(w);
+            writes.push_back(descriptorWrite(f.writeSet, gpu::kBindingBakedField,
+                                             VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, nullptr,
+                                             &bakedInfos.back()));
         }
         if (environment) {
             envInfo = {environmentSampler, environment->view,
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            w.dstSet = descriptorSet;
-            w.dstBinding = gpu::kBindingEnvironment;
-            w.descriptorCount = 1;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            w.pImageInfo = &envInfo;
-            writes.push_back(w);
+            writes.push_back(descriptorWrite(descriptorSet, gpu::kBindingEnvironment,
+                                             VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr,
+                                             &envInfo));
         }
         vkUpdateDescriptorSets(ctx.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         return Ok{};
