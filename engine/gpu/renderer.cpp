@@ -843,6 +843,9 @@ std::vector<LeftOutItem> Renderer::leftOut() const {
     if (!f.noiseTables)
         out.push_back(
             {"noise tables (gradients, permutation)", "no material evaluates Perlin noise"});
+    // Volumes also use 3D textures, so ask the renderer whether it baked anything.
+    if (impl_->baked.empty())
+        out.push_back({"noise bake pass (compute)", "no material bakes its noise"});
     if (!f.tessellation) out.push_back({"tessellation pipeline", "no object is displaced"});
     for (const MaterialKind* kind : allMaterialKinds()) {
         const std::string name(kind->name());
