@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"stripes_smooth.json", 320, 180, 1}, SceneCase{"tiles.json", 320, 180, 1},
         SceneCase{"stripes_hard.json", 160, 90, 2}, SceneCase{"default.json", 640, 360, 1},
         SceneCase{"noise.json", 320, 180, 1}, SceneCase{"marble_wood.json", 320, 180, 1},
-        SceneCase{"noise_far.json", 320, 180, 1},
+        SceneCase{"noise_far.json", 320, 180, 1}, SceneCase{"environment.json", 320, 180, 1},
         SceneCase{"filtering.json", 320, 180, 1, {}, "trilinear"},
         SceneCase{"filtering.json",
                   320,

@@ -156,7 +156,8 @@ std::vector<Footprint> footprints(const Texture& t, int level, glm::dvec3 coord,
         const int size[3] = {l.width, l.height, l.depth};
         for (int a = 0; a < f.dims; ++a)
             f.u[size_t(a)] =
-                texelRange(coord[a], coordinateError(coord[a], p.coordBits), size[a], p);
+                texelRange(coord[a], coordinateError(coord[a], p.coordBits) + p.absoluteCoordError,
+                           size[a], p);
         out.push_back(f);
         return out;
     }

@@ -41,6 +41,9 @@ struct LookupPrecision {
     int subTexelBits = 8;  // VkPhysicalDeviceLimits::subTexelPrecisionBits (lavapipe: 8)
     int mipmapBits = 4;    // VkPhysicalDeviceLimits::mipmapPrecisionBits
     int coordBits = 20;    // float precision of the coordinate (the CTS uses 20; 10 for cubes)
+    // An absolute error of each normalized coordinate on top (2D and 3D lookups), e.g. from the
+    // shader arithmetic that computed it (a lat-long lookup's atan/acos).
+    double absoluteCoordError = 0.0;
     // Per channel, in the texture's value space: 2/255 nearest, 4/255 filtered on RGBA8 (CTS).
     glm::dvec4 colorThreshold{2.0 / 255.0};
 };

@@ -514,6 +514,64 @@ void addTextureBounds(const Tracer& tracer, const Scene& scene, const Options& o
     parallelFor(height, threads, boundRow);
 }
 
+// The environment image seen in the background: the GPU computes the direction in float and its
+// atan/acos have an error of up to 4096 ULP (Vulkan's SPIR-V precision appendix; about 1e-3 rad
+// near pi, 1.6e-4 in u), and its bilinear weights have subTexelPrecisionBits. So a background
+// pixel may show any legal bilinear value (lookup_verifier.h legalRange) at a coordinate within
+// 2^-11 of the reference's, in u and v (LookupPrecision::absoluteCoordError): that hull, times the
+// intensity, widens lower/upper.
+void addBackgroundBounds(const Tracer& tracer, const Scene& scene, const Options& options,
+                         Frame& frame, int threads) {
+    if (scene.environment.image.empty() || !options.environment) return;
+    Texture texture;
+    texture.kind = Texture::Kind::Image2D;
+    TextureLevel level;
+    level.width = options.environment->width;
+    level.height = options.environment->height;
+    for (const glm::vec4& t : options.environment->rgba) level.texels.push_back(glm::dvec4(t));
+    texture.levels.push_back(std::move(level));
+    SamplerState sampler;
+    sampler.mipmapMode = MipmapMode::None;
+    sampler.wrapU = Wrap::Repeat;
+    sampler.wrapV = Wrap::ClampToEdge;
+    LookupPrecision precision;
+    precision.subTexelBits = options.subTexelPrecisionBits;
+    precision.colorThreshold = glm::dvec4(0.0);
+    precision.absoluteCoordError = std::ldexp(1.0, -11);
+    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+    auto boundRow = [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            glm::dvec3 lowSum(0.0), highSum(0.0);
+            bool any = false;
+            for (int j = 0; j < k; ++j)
+                for (int i = 0; i < k; ++i) {
+                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
+                    const Sample centre = tracer.trace(px, py, width, height, k);
+                    glm::dvec3 low = centre.color, high = centre.color;
+                    if (!centre.hit) {
+                        any = true;
+                        const glm::dvec2 uv =
+                            latLongCoordinates(tracer.rayDirection(px, py, width, height));
+                        const auto range = legalRange(texture, sampler, glm::dvec3(uv, 0.0),
+                                                      {0.0, 0.0}, precision);
+                        low = glm::min(low, scene.environment.intensity * glm::dvec3(range.first));
+                        high =
+                            glm::max(high, scene.environment.intensity * glm::dvec3(range.second));
+                    }
+                    lowSum += low;
+                    highSum += high;
+                }
+            if (!any) continue;
+            const size_t p = size_t(y) * width + x;
+            for (int c = 0; c < 3; ++c) {
+                frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
+                frame.upper[p][c] = std::max(frame.upper[p][c], float(highSum[c] / double(k * k)));
+            }
+        }
+    };
+    parallelFor(height, threads, boundRow);
+}
+
 }  // namespace
 
 Result<Frame> render(const Scene& scene, const Options& options) {
@@ -563,6 +621,7 @@ Result<Frame> render(const Scene& scene, const Options& options) {
         }
         addFootprintBounds(tracer, scene, options, frame, threads);
         addTextureBounds(tracer, scene, options, frame, threads);
+        addBackgroundBounds(tracer, scene, options, frame, threads);
     }
     return frame;
 }
