@@ -20,10 +20,9 @@ layout(std430, set = 0, binding = 1) writeonly buffer Values {
 };
 layout(set = 0, binding = 2) uniform sampler3D baked;
 
-layout(push_constant) uniform Probe {
-    uvec4 size;    // x = count (points) or nx, y = ny
-    vec4 params;   // x = spacing, y = z
-} probe;
+layout(push_constant) uniform ProbeBlock {
+    NoiseProbeConstants probe;
+};
 
 void main() {
 #ifdef TEXMAP_NOISE_TABLES_SHARED

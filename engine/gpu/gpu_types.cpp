@@ -9,6 +9,9 @@ static_assert(sizeof(gpu::FrameUniforms) == 64 + 8 * 16 + gpu::kMaxLights * size
 static_assert(sizeof(gpu::MaterialParams) == 10 * 16);
 static_assert(sizeof(gpu::ObjectConstants) == 128,
               "push constants: 128 bytes is every device's minimum");
+static_assert(sizeof(gpu::NoiseProbeConstants) == 32);
+static_assert(sizeof(gpu::TextureProbeLookup) == 48);
+static_assert(sizeof(gpu::TextureProbeConstants) == 16);
 static_assert(sizeof(gpu::NoiseTablesGpu) == (256 + 256 + 64 + 256 + 1) * 16);
 
 gpu::NoiseTablesGpu packNoiseTables(const NoiseTables& tables) {

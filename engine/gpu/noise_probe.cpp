@@ -13,10 +13,7 @@ namespace texmap {
 
 namespace {
 
-struct ProbeConstants {
-    glm::uvec4 size;
-    glm::vec4 params;
-};
+using ProbeConstants = gpu::NoiseProbeConstants;  // written once, in shaders/shared/gpu_types.h
 
 constexpr int kBakedSize = 64;
 

@@ -71,7 +71,7 @@ Result<std::unique_ptr<TextureProbe>> TextureProbe::create(Context& ctx, ShaderC
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     TEXMAP_VK(vkCreateDescriptorSetLayout(ctx.device(), &layoutInfo, nullptr, &setLayout));
     p.setLayout = UniqueDescriptorSetLayout(ctx.device(), setLayout);
-    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, 8};
+    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::TextureProbeConstants)};
     VkPipelineLayoutCreateInfo pipelineLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pipelineLayoutInfo.setLayoutCount = 1;
     pipelineLayoutInfo.pSetLayouts = &setLayout;

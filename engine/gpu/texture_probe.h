@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "../../shaders/shared/gpu_types.h"
 #include "device.h"
 #include "resources.h"
 #include "shaders.h"
@@ -24,11 +25,8 @@ enum class ProbeMode : uint32_t {
     LectureTrilinear
 };
 
-struct ProbeLookup {
-    glm::vec4 coord{0.0f};  // xyz, w = explicit LOD (or the level, for the lecture's lookups)
-    glm::vec4 dx{0.0f};
-    glm::vec4 dy{0.0f};
-};
+// coord (xyz, w = explicit LOD, or the level for the lecture's lookups), dx, dy (textureGrad).
+using ProbeLookup = gpu::TextureProbeLookup;
 
 struct ProbeSampler {
     VkFilter magFilter = VK_FILTER_LINEAR, minFilter = VK_FILTER_LINEAR;

@@ -141,7 +141,7 @@ std::vector<ProbeLookup> randomLookups(int count, uint32_t seed, float lo, float
     std::uniform_real_distribution<float> u(lo, hi);
     std::vector<ProbeLookup> out;
     for (int i = 0; i < count; ++i) {
-        ProbeLookup l;
+        ProbeLookup l{};
         l.coord = glm::vec4(u(rng), u(rng), threeD ? u(rng) : 0.0f, lods[size_t(i) % lods.size()]);
         out.push_back(l);
     }
@@ -195,7 +195,7 @@ TEST_F(TextureLookups, GradientsSelectTheLodInterval) {
     std::uniform_real_distribution<float> u(-1.0f, 2.0f), g(-0.2f, 0.2f);
     std::vector<ProbeLookup> lookups;
     for (int i = 0; i < 512; ++i) {
-        ProbeLookup l;
+        ProbeLookup l{};
         l.coord = glm::vec4(u(rng), u(rng), 0.0f, 0.0f);
         const float scale = std::ldexp(1.0f, -int(i % 9));  // from 5x minified to magnified
         l.dx = glm::vec4(g(rng) * scale, g(rng) * scale, 0.0f, 0.0f);
@@ -260,7 +260,7 @@ TEST_F(TextureLookups, LectureNearestIndexStaysInRangeAndMatchesRepeat) {
         std::vector<ProbeLookup> lookups;
         for (float u :
              {1.0f, -0.0f, std::nextafter(1.0f, 0.0f), -1e-9f, -1e-30f, 3.0f, 0.5f, -2.25f}) {
-            ProbeLookup l;
+            ProbeLookup l{};
             l.coord = glm::vec4(u, 0.25f, 0.0f, 0.0f);
             lookups.push_back(l);
         }

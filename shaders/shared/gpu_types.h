@@ -105,6 +105,20 @@ struct ObjectConstants {
     uvec4 indices;          // x = material index into the MaterialParams array
 };
 
+// Probes for the tests and benchmarks (engine/gpu/noise_probe.h, texture_probe.h).
+struct NoiseProbeConstants {  // push constants of shaders/noise_probe.comp.glsl
+    uvec4 size;               // x = count (points) or nx, y = ny
+    vec4 params;              // x = spacing, y = z
+};
+struct TextureProbeLookup {  // one lookup of shaders/texture_probe.comp.glsl
+    vec4 coord;              // xyz, w = explicit LOD (or the level, for the lecture's lookups)
+    vec4 dx;                 // d coord / dx (textureGrad)
+    vec4 dy;
+};
+struct TextureProbeConstants {  // push constants of shaders/texture_probe.comp.glsl
+    uvec4 counts;               // x = lookups, y = mip levels of the 2D texture
+};
+
 #ifdef __cplusplus
 }  // namespace texmap::gpu
 #endif
