@@ -383,16 +383,140 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
     parallelFor(height, threads, boundRow);
 }
 
-// Where a noise material's octave clamp is active, the colour depends on the footprint, which the
-// GPU takes from finite differences (Tracer::footprintInterval): evaluate the colour at 9
-// footprints spread geometrically over that interval and widen lower/upper to their extremes,
-// averaged over the k*k samples like the pixel value.
-void addFootprintBounds(const Tracer& tracer, const Scene& scene, const Options& options,
-                        Frame& frame, int threads) {
-    bool anyNoise = false;
-    for (const MaterialDesc& m : scene.materials)
-        anyNoise = anyNoise || findMaterialEvaluator(m.kind)->usesNoise;
-    if (!anyNoise) return;
+// What the GPU may legitimately show at a sample beyond its exact value: the colour range over
+// the inputs whose precision the spec leaves open. Each rule widens [low, high] for one sample.
+class SampleBounds {
+  public:
+    SampleBounds(const Tracer& tracer, const Scene& scene, const Options& options)
+        : tracer_(tracer), scene_(scene), options_(options) {
+        for (const SceneObject& o : scene.objects) {
+            const MaterialDesc& m = scene.materials[o.material];
+            noise_ = noise_ || findMaterialEvaluator(m.kind)->usesNoise;
+            textures_ = textures_ || usesTexture(m);
+        }
+        texturePrecision_.subTexelBits = options.subTexelPrecisionBits;
+        texturePrecision_.mipmapBits = options.mipmapPrecisionBits;
+        texturePrecision_.colorThreshold = glm::dvec4(0.0);
+        if (!scene.environment.image.empty() && options.environment) {
+            background_ = true;
+            environment_.kind = Texture::Kind::Image2D;
+            TextureLevel level;
+            level.width = options.environment->width;
+            level.height = options.environment->height;
+            for (const glm::vec4& t : options.environment->rgba)
+                level.texels.push_back(glm::dvec4(t));
+            environment_.levels.push_back(std::move(level));
+            environmentSampler_.mipmapMode = MipmapMode::None;
+            environmentSampler_.wrapU = Wrap::Repeat;
+            environmentSampler_.wrapV = Wrap::ClampToEdge;
+            backgroundPrecision_ = texturePrecision_;
+            backgroundPrecision_.absoluteCoordError = std::ldexp(1.0, -11);
+        }
+    }
+
+    bool needed() const { return noise_ || textures_ || background_; }
+
+    void widen(double px, double py, int width, int height, glm::dvec3& low,
+               glm::dvec3& high) const {
+        const int k = options_.samplesPerAxis;
+        const Sample centre = tracer_.trace(px, py, width, height, k);
+        low = high = centre.color;
+        if (!centre.hit) {
+            if (background_) widenBackground(px, py, width, height, low, high);
+            return;
+        }
+        if (noise_) widenFootprint(px, py, width, height, low, high);
+        if (textures_) widenTexture(px, py, width, height, centre, low, high);
+    }
+
+  private:
+    // Where a noise material's octave clamp is active, the colour depends on the footprint, which
+    // the GPU takes from finite differences (Tracer::footprintInterval): the colour at 9
+    // footprints spread geometrically over that interval.
+    void widenFootprint(double px, double py, int width, int height, glm::dvec3& low,
+                        glm::dvec3& high) const {
+        const auto interval =
+            tracer_.footprintInterval(px, py, width, height, options_.samplesPerAxis);
+        if (!interval || !(interval->first < interval->second)) return;
+        const glm::dvec3 direction = tracer_.rayDirection(px, py, width, height);
+        const double a = std::max(interval->first, 1e-12);
+        const double b = std::min(interval->second, 1e12);
+        auto include = [&](double fp) {
+            const glm::dvec3 c = tracer_.traceWithFootprint(direction, fp).color;
+            low = glm::min(low, c);
+            high = glm::max(high, c);
+        };
+        for (int s = 0; s <= 8; ++s) include(a * std::pow(b / a, s / 8.0));
+        if (!std::isfinite(interval->second)) include(interval->second);
+    }
+
+    // Textured materials: the GPU's LOD comes from finite-difference derivatives (per 2x2 quad on
+    // lavapipe), so, as the CTS does, the LOD interval is the union of the spec's interval over
+    // the sample and its 8 neighbours on the same material, widened by 2^-mipmapPrecisionBits; the
+    // legal texel values over it (sub-texel precision included, lookup_verifier.h legalRange)
+    // times the sample's irradiance. Anisotropic materials are implementation-defined and are
+    // only checked differentially (tests/anisotropy_test.cpp), so they get the hull over a LOD
+    // interval reaching down by log2(maxAnisotropy).
+    void widenTexture(double px, double py, int width, int height, const Sample& centre,
+                      glm::dvec3& low, glm::dvec3& high) const {
+        const size_t material = scene_.objects[centre.object].material;
+        const MaterialDesc& m = scene_.materials[material];
+        const Texture* texture =
+            usesTexture(m) ? tracer_.materialContext().inputs(material).texture : nullptr;
+        if (!texture) return;
+        const int k = options_.samplesPerAxis;
+        const SamplerState s = materialSampler(m);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const Sample n =
+                    tracer_.trace(px + double(dx) / k, py + double(dy) / k, width, height, k);
+                if (!n.hit || scene_.objects[n.object].material != material) continue;
+                const TextureLookup l = materialTextureLookup(
+                    m, SurfaceHit{n.objectPoint, n.dPdx, n.dPdy, n.uv, n.dUVdx, n.dUVdy});
+                const auto interval = lodInterval(*texture, s, l.dx, l.dy);
+                lo = std::min(lo, interval.first);
+                hi = std::max(hi, interval.second);
+            }
+        if (m.scalar("anisotropy") > 1.0) lo -= std::log2(m.scalar("anisotropy"));
+        const TextureLookup l =
+            materialTextureLookup(m, SurfaceHit{centre.objectPoint, centre.dPdx, centre.dPdy,
+                                                centre.uv, centre.dUVdx, centre.dUVdy});
+        const auto range = legalRange(
+            *texture, s, l.coord, widenLodRange({lo, hi}, texturePrecision_), texturePrecision_);
+        low = glm::min(low, glm::dvec3(range.first) * centre.irradiance);
+        high = glm::max(high, glm::dvec3(range.second) * centre.irradiance);
+    }
+
+    // The environment image seen in the background: the GPU computes the direction in float and
+    // its atan/acos have an error of up to 4096 ULP (Vulkan's SPIR-V precision appendix; about
+    // 1e-3 rad near pi, 1.6e-4 in u), and its bilinear weights have subTexelPrecisionBits. So a
+    // background pixel may show any legal bilinear value (legalRange) at a coordinate within 2^-11
+    // of the reference's in u and v (LookupPrecision::absoluteCoordError), times the intensity.
+    void widenBackground(double px, double py, int width, int height, glm::dvec3& low,
+                         glm::dvec3& high) const {
+        const glm::dvec2 uv = latLongCoordinates(tracer_.rayDirection(px, py, width, height));
+        const auto range = legalRange(environment_, environmentSampler_, glm::dvec3(uv, 0.0),
+                                      {0.0, 0.0}, backgroundPrecision_);
+        low = glm::min(low, scene_.environment.intensity * glm::dvec3(range.first));
+        high = glm::max(high, scene_.environment.intensity * glm::dvec3(range.second));
+    }
+
+    const Tracer& tracer_;
+    const Scene& scene_;
+    const Options& options_;
+    bool noise_ = false, textures_ = false, background_ = false;
+    LookupPrecision texturePrecision_, backgroundPrecision_;
+    Texture environment_;
+    SamplerState environmentSampler_;
+};
+
+// Widens lower/upper by SampleBounds, averaged over the k*k samples like the pixel value, in one
+// pass (each sample traced once for all the rules).
+void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& options, Frame& frame,
+                     int threads) {
+    const SampleBounds bounds(tracer, scene, options);
+    if (!bounds.needed()) return;
     const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
     auto boundRow = [&](int y) {
         for (int x = 0; x < width; ++x) {
@@ -400,168 +524,13 @@ void addFootprintBounds(const Tracer& tracer, const Scene& scene, const Options&
             bool widened = false;
             for (int j = 0; j < k; ++j)
                 for (int i = 0; i < k; ++i) {
-                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
-                    const glm::dvec3 direction = tracer.rayDirection(px, py, width, height);
-                    const Sample centre = tracer.trace(px, py, width, height, k);
-                    glm::dvec3 low = centre.color, high = centre.color;
-                    const auto interval = centre.hit
-                                              ? tracer.footprintInterval(px, py, width, height, k)
-                                              : std::nullopt;
-                    if (interval && interval->first < interval->second) {
-                        const double a = std::max(interval->first, 1e-12);
-                        const double b = std::min(interval->second, 1e12);
-                        for (int s = 0; s <= 8; ++s) {
-                            const double fp = a * std::pow(b / a, s / 8.0);
-                            const glm::dvec3 c = tracer.traceWithFootprint(direction, fp).color;
-                            low = glm::min(low, c);
-                            high = glm::max(high, c);
-                        }
-                        if (!std::isfinite(interval->second)) {
-                            const glm::dvec3 c =
-                                tracer.traceWithFootprint(direction, interval->second).color;
-                            low = glm::min(low, c);
-                            high = glm::max(high, c);
-                        }
-                    }
+                    glm::dvec3 low, high;
+                    bounds.widen(x + (i + 0.5) / k, y + (j + 0.5) / k, width, height, low, high);
                     widened = widened || low != high;
                     lowSum += low;
                     highSum += high;
                 }
             if (!widened) continue;
-            const size_t p = size_t(y) * width + x;
-            for (int c = 0; c < 3; ++c) {
-                frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
-                frame.upper[p][c] = std::max(frame.upper[p][c], float(highSum[c] / double(k * k)));
-            }
-        }
-    };
-    parallelFor(height, threads, boundRow);
-}
-
-// Textured materials: the GPU's LOD comes from finite-difference derivatives (per 2x2 quad on
-// lavapipe), so, as the CTS does, the LOD interval is the union of the spec's interval over the
-// sample and its 8 neighbours on the same material, widened by 2^-mipmapPrecisionBits; the legal
-// texel values over it (sub-texel precision included, lookup_verifier.h legalRange) times the
-// sample's irradiance widen lower/upper. Anisotropic materials are implementation-defined and are
-// only checked differentially (tests/antialias_test.cpp), so they get the hull over a LOD interval
-// reaching down by log2(maxAnisotropy).
-void addTextureBounds(const Tracer& tracer, const Scene& scene, const Options& options,
-                      Frame& frame, int threads) {
-    bool any = false;
-    for (const SceneObject& o : scene.objects)
-        any = any || usesTexture(scene.materials[o.material]);
-    if (!any) return;
-    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
-    LookupPrecision precision;
-    precision.subTexelBits = options.subTexelPrecisionBits;
-    precision.mipmapBits = options.mipmapPrecisionBits;
-    precision.colorThreshold = glm::dvec4(0.0);
-    auto boundRow = [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            glm::dvec3 lowSum(0.0), highSum(0.0);
-            bool widened = false;
-            for (int j = 0; j < k; ++j)
-                for (int i = 0; i < k; ++i) {
-                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
-                    const Sample centre = tracer.trace(px, py, width, height, k);
-                    glm::dvec3 low = centre.color, high = centre.color;
-                    const MaterialDesc* m =
-                        centre.hit ? &scene.materials[scene.objects[centre.object].material]
-                                   : nullptr;
-                    const Texture* texture =
-                        m && usesTexture(*m) ? tracer.materialContext()
-                                                   .inputs(scene.objects[centre.object].material)
-                                                   .texture
-                                             : nullptr;
-                    if (texture) {
-                        const SamplerState s = materialSampler(*m);
-                        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-                        for (int dy = -1; dy <= 1; ++dy)
-                            for (int dx = -1; dx <= 1; ++dx) {
-                                const Sample n = tracer.trace(
-                                    px + double(dx) / k, py + double(dy) / k, width, height, k);
-                                if (!n.hit || scene.objects[n.object].material !=
-                                                  scene.objects[centre.object].material)
-                                    continue;
-                                const TextureLookup l = materialTextureLookup(
-                                    *m, SurfaceHit{n.objectPoint, n.dPdx, n.dPdy, n.uv, n.dUVdx,
-                                                   n.dUVdy});
-                                const auto interval = lodInterval(*texture, s, l.dx, l.dy);
-                                lo = std::min(lo, interval.first);
-                                hi = std::max(hi, interval.second);
-                            }
-                        if (m->scalar("anisotropy") > 1.0) lo -= std::log2(m->scalar("anisotropy"));
-                        const TextureLookup l = materialTextureLookup(
-                            *m, SurfaceHit{centre.objectPoint, centre.dPdx, centre.dPdy, centre.uv,
-                                           centre.dUVdx, centre.dUVdy});
-                        const auto range = legalRange(
-                            *texture, s, l.coord, widenLodRange({lo, hi}, precision), precision);
-                        low = glm::min(low, glm::dvec3(range.first) * centre.irradiance);
-                        high = glm::max(high, glm::dvec3(range.second) * centre.irradiance);
-                    }
-                    widened = widened || low != high;
-                    lowSum += low;
-                    highSum += high;
-                }
-            if (!widened) continue;
-            const size_t p = size_t(y) * width + x;
-            for (int c = 0; c < 3; ++c) {
-                frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
-                frame.upper[p][c] = std::max(frame.upper[p][c], float(highSum[c] / double(k * k)));
-            }
-        }
-    };
-    parallelFor(height, threads, boundRow);
-}
-
-// The environment image seen in the background: the GPU computes the direction in float and its
-// atan/acos have an error of up to 4096 ULP (Vulkan's SPIR-V precision appendix; about 1e-3 rad
-// near pi, 1.6e-4 in u), and its bilinear weights have subTexelPrecisionBits. So a background
-// pixel may show any legal bilinear value (lookup_verifier.h legalRange) at a coordinate within
-// 2^-11 of the reference's, in u and v (LookupPrecision::absoluteCoordError): that hull, times the
-// intensity, widens lower/upper.
-void addBackgroundBounds(const Tracer& tracer, const Scene& scene, const Options& options,
-                         Frame& frame, int threads) {
-    if (scene.environment.image.empty() || !options.environment) return;
-    Texture texture;
-    texture.kind = Texture::Kind::Image2D;
-    TextureLevel level;
-    level.width = options.environment->width;
-    level.height = options.environment->height;
-    for (const glm::vec4& t : options.environment->rgba) level.texels.push_back(glm::dvec4(t));
-    texture.levels.push_back(std::move(level));
-    SamplerState sampler;
-    sampler.mipmapMode = MipmapMode::None;
-    sampler.wrapU = Wrap::Repeat;
-    sampler.wrapV = Wrap::ClampToEdge;
-    LookupPrecision precision;
-    precision.subTexelBits = options.subTexelPrecisionBits;
-    precision.colorThreshold = glm::dvec4(0.0);
-    precision.absoluteCoordError = std::ldexp(1.0, -11);
-    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
-    auto boundRow = [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            glm::dvec3 lowSum(0.0), highSum(0.0);
-            bool any = false;
-            for (int j = 0; j < k; ++j)
-                for (int i = 0; i < k; ++i) {
-                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
-                    const Sample centre = tracer.trace(px, py, width, height, k);
-                    glm::dvec3 low = centre.color, high = centre.color;
-                    if (!centre.hit) {
-                        any = true;
-                        const glm::dvec2 uv =
-                            latLongCoordinates(tracer.rayDirection(px, py, width, height));
-                        const auto range = legalRange(texture, sampler, glm::dvec3(uv, 0.0),
-                                                      {0.0, 0.0}, precision);
-                        low = glm::min(low, scene.environment.intensity * glm::dvec3(range.first));
-                        high =
-                            glm::max(high, scene.environment.intensity * glm::dvec3(range.second));
-                    }
-                    lowSum += low;
-                    highSum += high;
-                }
-            if (!any) continue;
             const size_t p = size_t(y) * width + x;
             for (int c = 0; c < 3; ++c) {
                 frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
@@ -619,9 +588,7 @@ Result<Frame> render(const Scene& scene, const Options& options) {
             frame.lower = frame.rgba;
             frame.upper = frame.rgba;
         }
-        addFootprintBounds(tracer, scene, options, frame, threads);
-        addTextureBounds(tracer, scene, options, frame, threads);
-        addBackgroundBounds(tracer, scene, options, frame, threads);
+        addSampleBounds(tracer, scene, options, frame, threads);
     }
     return frame;
 }
