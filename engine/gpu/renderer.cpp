@@ -881,16 +881,7 @@ Result<Frame> Renderer::render(const RenderOptions& options, RenderTimings* timi
     vkCmdCopyImageToBuffer(cmd, r.target->color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            r.target->readback.buffer, 1, &copy);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, r.timestamps, 2);
-    // The host reads the buffer after the fence; make the transfer write visible to it.
-    VkMemoryBarrier2 hostBarrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    hostBarrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    hostBarrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    hostBarrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    hostBarrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &hostBarrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    hostReadBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
 
     const auto start = std::chrono::steady_clock::now();
     TEXMAP_TRY(r.ctx.submitAndWait(cmd));

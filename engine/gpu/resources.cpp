@@ -206,6 +206,18 @@ Result<Image> createImage(Context& ctx, const ImageDesc& descIn) {
     return img;
 }
 
+void hostReadBarrier(VkCommandBuffer commands, VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = stage;
+    barrier.srcAccessMask = access;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(commands, &dep);
+}
+
 void transitionImage(VkCommandBuffer commands, Image& image, VkImageLayout newLayout) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
@@ -315,16 +327,7 @@ Result<std::vector<uint8_t>> readImage(Context& ctx, Image& image, uint32_t leve
     copy.imageExtent = e;
     vkCmdCopyImageToBuffer(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            staging.buffer, 1, &copy);
-    // A fence does not make device writes visible to the host: make the copy's writes so.
-    VkMemoryBarrier2 hostBarrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    hostBarrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    hostBarrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    hostBarrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    hostBarrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &hostBarrier;
-    vkCmdPipelineBarrier2(commands, &dep);
+    hostReadBarrier(commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     if (previous != VK_IMAGE_LAYOUT_UNDEFINED) transitionImage(commands, image, previous);
     TEXMAP_TRY(ctx.submitAndWait(commands));
     const auto* p = static_cast<const uint8_t*>(staging.mapped);

@@ -63,6 +63,9 @@ Status uploadImage(Context& ctx, Image& image, const void* texels, size_t bytes)
 // Reads back one mip level, all layers, tightly packed.
 Result<std::vector<uint8_t>> readImage(Context& ctx, Image& image, uint32_t level);
 
+// Makes writes of `stage`/`access` visible to the host after the fence (a fence alone does not).
+void hostReadBarrier(VkCommandBuffer commands, VkPipelineStageFlags2 stage, VkAccessFlags2 access);
+
 // Records a layout transition of all subresources (synchronization2, conservative stage masks).
 void transitionImage(VkCommandBuffer commands, Image& image, VkImageLayout newLayout);
 
