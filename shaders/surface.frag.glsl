@@ -15,6 +15,9 @@ layout(constant_id = 1) const uint SHADING_VARIANT = 0u;
 #include <texmap/material.glsl>
 
 #include "common/bump.glsl"
+#ifdef TEXMAP_REFLECT
+#include "common/reflection.glsl"
+#endif
 
 layout(location = 0) in vec3 inObjectPosition;
 layout(location = 1) in vec3 inViewNormal;
@@ -55,7 +58,10 @@ void main() {
     MaterialParams m = materials[object.indices.x];
     ShadingSample shading = materialShade(m, s);
     // The bump changes the shading normal the material returned, and nothing else.
-    if (bump != kBumpNone) shading.normal = bumpedNormal(m, s, shading.normal, inViewTangent, bump);
+    if (bump != kBumpNone)
+        shading.normal = bumpedNormal(m, s, shading.normal, inViewTangent, bump,
+                                      mat3(object.normalColumns[0].xyz, object.normalColumns[1].xyz,
+                                           object.normalColumns[2].xyz));
     vec3 color;
     if ((SHADING_VARIANT & kShadingGouraud) != 0u) {
         color = shading.albedo * inDiffuse + inSpecular;
@@ -65,6 +71,10 @@ void main() {
                           (SHADING_VARIANT & kShadingBlinnPhong) != 0u);
         color = shading.albedo * t.diffuse + t.specular;
     }
+#ifdef TEXMAP_REFLECT
+    color = withReflection(m, color, environmentReflection(m, s.viewDirection, shading.normal,
+                                                           s.geometricNormal));
+#endif
     // Alpha 1 marks a covered pixel (the background pass and the clear leave 0).
     outColor = vec4(color, 1.0);
 }

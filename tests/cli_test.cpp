@@ -232,7 +232,10 @@ TEST_F(Cli, ExplainSaysWhatWasBuiltAndLeftOut) {
               std::string::npos);
     EXPECT_NE(run.output.find("environment image, its sampler and the background pipeline"),
               std::string::npos);
-    EXPECT_EQ(run.output.find("cube map"), std::string::npos) << "no cube maps exist yet";
+    // The scene reflects nothing: the environment cube is left out, with its reason.
+    EXPECT_NE(run.output.find("the environment cube map, its conversion and mip passes"),
+              std::string::npos)
+        << run.output;
 }
 
 TEST_F(Cli, BadArgumentsAreUsageErrors) {

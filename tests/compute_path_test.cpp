@@ -48,6 +48,10 @@ const std::map<std::string, Budget> kBudgets = {
      {30.0,
       "the spec's atan/acos error (2^-11 in u and v) is half a texel of the 1024-wide HDR "
       "panorama"}},
+    {"envmap.json",
+     {40.0,
+      "the skybox's and the reflections' cube texels each span the panorama lookup's atan/acos "
+      "range (the raster path's budget for envmap.json, tests/scene_test.cpp)"}},
     {"globe.json", {15.0, "the spherical mapping's atan and acos may be off by 2^-11 in u and v"}},
     {"filtering.json",
      {20.0,
@@ -250,6 +254,9 @@ TEST_P(PathsAgree, OnInteriorPixels) {
     EXPECT_EQ(differing, 0u);
     EXPECT_GT(set.surface + set.background, size_t(w * h) / 10) << "too few pixels to compare";
     if (scene->environment.image.empty()) return;
+    // A skybox (a reflecting scene's background from the cube, shared by both paths) has no
+    // lat-long lookup to shift; its sabotages are the cube's (tests/envmap_test.cpp).
+    if (sceneReflects(*scene) && scene->environment.cube.source == CubeSource::Panorama) return;
     // The check can fail on the background: the compute path's environment lookup shifted by
     // 0.002 in u (two texels of the 1024-wide panorama) differs from the raster path's. Most of
     // the compared background is smooth (that is why its interval is narrow), so only some of it
@@ -313,6 +320,19 @@ INSTANTIATE_TEST_SUITE_P(Defects, ComputeSabotage,
                                                              "Filtering"}),
                          [](const auto& param) { return std::string(param.param.label); });
 
+// Sabotage: the bumped normal left unnormalised must fail on this path too (its shade pass runs
+// the fragment path's bump code), as it does on the raster path (tests/sabotage_test.cpp).
+TEST_F(ComputePath, BumpNotRenormalizedFails) {
+    auto scene = loadScene(scenePath("bump.json"));
+    ASSERT_TRUE(scene) << scene.error().message;
+    auto result = test::compareWithReference(ctx(), compiler(), *scene, 320, 180, 1,
+                                             computePath({"bump-not-renormalized"}));
+    ASSERT_TRUE(result) << result.error().message;
+    std::printf("bump-not-renormalized on bump.json (compute path): %zu failing pixels\n",
+                result->stats.failing);
+    EXPECT_GE(result->stats.failing, 500u) << "the defect went unnoticed";
+}
+
 // What the compute path builds for a stripes-only scene, read from the object registry: no
 // vertex or index buffers and no surface pipelines; the ray geometry (no mesh tree for the exact
 // sphere, one for the cube), one shade pipeline for the one (kind, variant) in use, the miss and
@@ -375,19 +395,46 @@ TEST_F(ComputePath, LeavesOutTheRasterResources) {
         << passes[2];
 }
 
-// A scene the path cannot render yet is refused with the reason, not drawn wrongly.
-TEST_F(ComputePath, RefusesGouraudClearly) {
-    auto scene = parseScene(R"({"camera": {"position": [0, 0, 4]},
-      "objects": [{"mesh": "sphere", "material": {"kind": "tiles", "size": 1, "shading": "gouraud",
-                                                   "colors": [[1,1,1],[0,0,0]]}}]})",
-                            "gouraud.json");
-    ASSERT_TRUE(scene) << scene.error().message;
-    auto renderer = Renderer::create(ctx(), compiler(), *scene, computePath());
-    ASSERT_FALSE(renderer);
-    EXPECT_NE(renderer.error().message.find("compute path"), std::string::npos)
-        << renderer.error().message;
-    EXPECT_NE(renderer.error().message.find("gouraud"), std::string::npos)
-        << renderer.error().message;
+// Gouraud lights vertices, so a Gouraud sphere is ray-cast as its triangles (one BVH mesh) where
+// a Phong sphere is exact (none); a bump on a triangle mesh brings the corners' tangents, and
+// only then.
+TEST_F(ComputePath, GouraudCastsTrianglesAndBumpsBringTangents) {
+    auto passesAndBuffers = [&](const std::string& material, const std::string& mesh) {
+        auto scene = parseScene(R"({"camera": {"position": [0, 0, 4]},
+          "objects": [{"mesh": ")" + mesh +
+                                    R"(", "material": {"kind": "tiles", "size": 1, )" + material +
+                                    R"("colors": [[1,1,1],[0,0,0]]}}]})",
+                                "compute-shading.json");
+        EXPECT_TRUE(scene) << scene.error().message;
+        std::pair<std::string, std::vector<std::string>> out;
+        if (!scene) return out;
+        const uint64_t mark = ctx().objects().mark();
+        auto renderer = Renderer::create(ctx(), compiler(), *scene, computePath());
+        EXPECT_TRUE(renderer) << renderer.error().message;
+        if (!renderer) return out;
+        FrameCapture capture(**renderer);
+        auto frame = capture.render(scene->camera, {32, 32, 1});
+        EXPECT_TRUE(frame) << frame.error().message;
+        out.first = (*renderer)->passes().at(0);
+        for (const RegisteredObject& o : ctx().objects().since(mark))
+            if (o.alive && o.type == VK_OBJECT_TYPE_BUFFER) out.second.push_back(o.label);
+        return out;
+    };
+    auto has = [](const std::vector<std::string>& v, const char* label) {
+        return std::find(v.begin(), v.end(), label) != v.end();
+    };
+    const auto gouraud = passesAndBuffers(R"("shading": "gouraud", )", "sphere");
+    EXPECT_NE(gouraud.first.find("1 BVH meshes"), std::string::npos) << gouraud.first;
+    const auto phong = passesAndBuffers(R"("shading": "phong", )", "sphere");
+    EXPECT_NE(phong.first.find("0 BVH meshes"), std::string::npos) << phong.first;
+    EXPECT_FALSE(has(phong.second, "ray triangle tangent frames"));
+    const auto bumpedSphere =
+        passesAndBuffers(R"("bump": {"source": "noise", "scale": 4, "strength": 0.1}, )", "sphere");
+    EXPECT_FALSE(has(bumpedSphere.second, "ray triangle tangent frames"))
+        << "the exact sphere's frame is analytic";
+    const auto bumpedCube =
+        passesAndBuffers(R"("bump": {"source": "noise", "scale": 4, "strength": 0.1}, )", "cube");
+    EXPECT_TRUE(has(bumpedCube.second, "ray triangle tangent frames"));
 }
 
 }  // namespace

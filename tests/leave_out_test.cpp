@@ -221,6 +221,55 @@ TEST_F(LeaveOut, BumpTexturesAndBumpCodeOnlyWhereUsed) {
     }
 }
 
+// Environment mapping (features/environment_cube.h): a scene that shows the panorama but reflects
+// nothing builds no cube map, no conversion or mip pipelines and no cube sampler, and no shader
+// of it has TEXMAP_REFLECT or TEXMAP_SKYBOX; one reflecting material brings exactly one cube
+// image (one cube view), its sampler, the two compute pipelines, and the skybox.
+TEST_F(LeaveOut, EnvironmentCubeOnlyWhereAMaterialReflects) {
+    for (const char* reflectance : {"0", "0.5"}) {
+        const bool reflects = std::string(reflectance) != "0";
+        const std::string scene =
+            R"({"camera": {"position": [0, 0, 4]}, "objects": [{"mesh": "sphere", "material":
+                {"kind": "tiles", "size": 1, "colors": [[1,1,1],[0,0,0]], "reflectance": )" +
+            std::string(reflectance) +
+            R"(}}], "environment": {"image": ")" TEXMAP_SOURCE_DIR
+            R"(/assets/hdri/courtyard.exr", "cube": {"size": 16}}})";
+        auto parsed = parseScene(scene, "leave-out.json");
+        ASSERT_TRUE(parsed) << parsed.error().message;
+        {
+            auto renderer = Renderer::create(ctx(), compiler(), *parsed);
+            ASSERT_TRUE(renderer) << renderer.error().message;
+            size_t reflect = 0, skybox = 0;
+            for (const auto& shader : (*renderer)->shaders()) {
+                reflect += shader.source.defines.count("TEXMAP_REFLECT");
+                skybox += shader.source.defines.count("TEXMAP_SKYBOX");
+            }
+            EXPECT_EQ(reflect, reflects ? 1u : 0u) << reflectance;
+            EXPECT_EQ(skybox, reflects ? 1u : 0u) << reflectance;
+            std::map<std::string, std::string> leftOut;
+            for (const LeftOutItem& l : (*renderer)->leftOut()) leftOut[l.what] = l.why;
+            EXPECT_EQ(leftOut.count("the environment cube map, its conversion and mip passes "
+                                    "(compute) and its sampler"),
+                      reflects ? 0u : 1u);
+        }
+        const auto objects = build(scene);
+        size_t cubeImages = 0, cubePipelines = 0, samplers = 0, cubeSamplers = 0;
+        for (const RegisteredObject& o : objects) {
+            if (!o.alive) continue;
+            const bool cube = o.label.find("environment cube") != std::string::npos;
+            cubeImages += o.type == VK_OBJECT_TYPE_IMAGE && cube ? 1 : 0;
+            cubePipelines += o.type == VK_OBJECT_TYPE_PIPELINE && cube ? 1 : 0;
+            samplers += o.type == VK_OBJECT_TYPE_SAMPLER ? 1 : 0;
+            cubeSamplers += o.type == VK_OBJECT_TYPE_SAMPLER && cube ? 1 : 0;
+        }
+        EXPECT_EQ(cubeImages, reflects ? 1u : 0u) << reflectance;
+        EXPECT_EQ(cubePipelines, reflects ? 2u : 0u) << reflectance;
+        EXPECT_EQ(cubeSamplers, reflects ? 1u : 0u) << reflectance;
+        EXPECT_EQ(samplers, reflects ? 2u : 1u) << "the panorama's sampler, and the cube's";
+        EXPECT_EQ(countViews(objects, VK_IMAGE_VIEW_TYPE_CUBE), reflects ? 1u : 0u);
+    }
+}
+
 // The left-out list names only features that exist, each with its reason.
 TEST_F(LeaveOut, LeftOutListsTheFeaturesTheSceneDoesNotNeed) {
     auto scene = parseScene(kStripesOnly, "stripes-only.json");

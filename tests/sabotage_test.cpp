@@ -114,7 +114,24 @@ INSTANTIATE_TEST_SUITE_P(
                      6000,  // [12790]
                      -1,
                      0,
-                     "NoiseOffsetNotRebased"}),
+                     "NoiseOffsetNotRebased"},
+        // Environment mapping (envmap.json): the reflection about the flat triangle's normal
+        // (the mirror sphere's facets, the box's bump ignored), and the cube's +X and -X faces
+        // swapped (seen only in the reflections: the camera's skybox shows -Z, +Y and -Y).
+        SabotageCase{"reflect-geometric-normal",
+                     "envmap.json",
+                     {},
+                     2700,  // [5380, 5380]
+                     2,
+                     2700,
+                     "ReflectGeometricNormal"},
+        SabotageCase{"cube-face-swapped",
+                     "envmap.json",
+                     {},
+                     3000,  // [5966, 5966]
+                     2,
+                     3000,
+                     "CubeFaceSwapped"}),
     [](const auto& param) { return std::string(param.param.label); });
 
 }  // namespace

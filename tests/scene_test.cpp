@@ -100,6 +100,10 @@ constexpr const char* kTexturedMesh =
     "a magnified, mipmapped high-contrast image (the Cesium logo, the fine checker): the LOD "
     "interval over the 3x3 neighbourhood and bilinear sub-texel precision span texels that "
     "differ strongly (measured 7.8% boxtextured, 6.0% degenerate, 8.5% triangles)";
+constexpr const char* kEnvironmentCube =
+    "the skybox and the reflections look up the cube, whose texels may each hold any legal "
+    "lookup of the HDR panorama within the spec's atan/acos error (the background's rule), and "
+    "the reflections' directions have the CTS's 10 bits for cubes";
 constexpr const char* kLodHull =
     "a receding high-frequency checker: the LOD interval over the 3x3 neighbourhood (the CTS's "
     "rule) spans mip levels whose texels differ strongly";
@@ -121,6 +125,7 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"degenerate.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh},
         SceneCase{"soup_flat.json", 320, 180, 1},
         SceneCase{"filtering.json", 320, 180, 1, {}, "trilinear", 20.0, kLodHull},
+        SceneCase{"envmap.json", 320, 180, 1, {}, "", 40.0, kEnvironmentCube},
         SceneCase{"filtering.json",
                   320,
                   180,

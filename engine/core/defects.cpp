@@ -50,6 +50,14 @@ const std::vector<DefectInfo>& allDefects() {
         {"noise-offset-not-rebased", "",
          "the noise offset goes to the GPU as given, not reduced mod 256 (float32 loses the "
          "fraction at large offsets)"},
+        {"reflect-geometric-normal", "TEXMAP_DEFECT_REFLECT_GEOMETRIC_NORMAL",
+         "environment mapping reflects about the triangle's geometric normal instead of the "
+         "(bumped, interpolated) shading normal"},
+        {"cube-face-swapped", "TEXMAP_DEFECT_CUBE_FACE_SWAPPED",
+         "the environment cube's +X and -X faces are swapped when it is made from the panorama"},
+        {"surroundings-unmirrored", "",
+         "the environment cube's faces rendered from the surroundings are copied without "
+         "mirroring them (a camera's image is the mirror image of a cube face)"},
         {"ray-differentials-zero", "TEXMAP_DEFECT_RAY_DIFFERENTIALS_ZERO",
          "the compute path's hit records carry a zero footprint (no ray differentials: every "
          "octave kept, textures at their finest level)"},

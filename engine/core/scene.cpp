@@ -169,6 +169,30 @@ Status checkTransform(const JsonReader& object, const glm::dmat4& model, const C
     return Ok{};
 }
 
+// "environment.cube": {"size": N, "source": "panorama" | "surroundings", "center": [x, y, z] or
+// an object's name}.
+Result<EnvironmentCube> parseEnvironmentCube(const JsonReader& r) {
+    TEXMAP_TRY(r.requireObject());
+    TEXMAP_TRY(r.allowOnlyKeys({"size", "source", "center"}));
+    EnvironmentCube cube;
+    TEXMAP_TRY_ASSIGN(cube.size, r.integer("size", cube.size, 1, 4096));
+    if ((cube.size & (cube.size - 1)) != 0)
+        return r.errorAt("size", "must be a power of two (each mip level halves the face)");
+    TEXMAP_TRY_ASSIGN(std::string source,
+                      r.choice("source", {"panorama", "surroundings"}, "panorama"));
+    cube.source = source == "surroundings" ? CubeSource::Surroundings : CubeSource::Panorama;
+    if (r.has("center")) {
+        if (cube.source != CubeSource::Surroundings)
+            return r.errorAt("center", "only for \"source\": \"surroundings\"");
+        if (r.child("center").json().is_string()) {
+            TEXMAP_TRY_ASSIGN(cube.centerObject, r.string("center"));
+        } else {
+            TEXMAP_TRY_ASSIGN(cube.center, r.vec3("center"));
+        }
+    }
+    return cube;
+}
+
 Result<MaterialDesc> parseMaterial(const JsonReader& r, const std::string& name) {
     TEXMAP_TRY(r.requireObject());
     std::string kindName;
@@ -338,7 +362,7 @@ Result<Scene> parseSceneText(const std::string& text, const std::string& path,
 
     if (root.has("environment")) {
         JsonReader env = root.child("environment");
-        TEXMAP_TRY(env.allowOnlyKeys({"color", "image", "intensity"}));
+        TEXMAP_TRY(env.allowOnlyKeys({"color", "image", "intensity", "cube"}));
         TEXMAP_TRY_ASSIGN(scene.environment.color, env.color("color", glm::dvec3(0.0)));
         TEXMAP_TRY_ASSIGN(scene.environment.intensity, env.number("intensity", 1.0));
         const glm::dvec3 background =
@@ -355,11 +379,27 @@ Result<Scene> parseSceneText(const std::string& text, const std::string& path,
                 return env.errorAt("image", "file not found: " + p.string());
             scene.environment.image = p.string();
         }
+        if (env.has("cube")) {
+            TEXMAP_TRY_ASSIGN(scene.environment.cube, parseEnvironmentCube(env.child("cube")));
+        }
+    }
+    if (sceneReflects(scene)) {
+        if (scene.environment.cube.source == CubeSource::Panorama &&
+            scene.environment.image.empty())
+            return root.error(
+                "a material reflects (reflectance > 0): the environment cube is made from "
+                "environment.image, which the scene does not have");
     }
     return scene;
 }
 
 }  // namespace
+
+bool sceneReflects(const Scene& scene) {
+    for (const SceneObject& o : scene.objects)
+        if (scene.materials[o.material].surface.reflectance > 0.0) return true;
+    return false;
+}
 
 Result<Scene> parseScene(const std::string& text, const std::string& path,
                          const std::vector<std::string>& overrides) {

@@ -34,10 +34,23 @@ struct Light {
     glm::dvec3 radiance{1.0};           // colour * intensity, linear RGB
 };
 
+// How the environment cube map is made (a preprocessing pass), for scenes whose materials
+// reflect (sceneReflects): "panorama": from the latitude-longitude image by a compute pass (the
+// texel centres' directions looked up in the panorama); "surroundings": the scene rendered from
+// `center` onto the six faces, the reflecting objects left out.
+enum class CubeSource { Panorama, Surroundings };
+struct EnvironmentCube {
+    int size = 256;  // texels per face edge, a power of two in [1, 4096]; full mip chain
+    CubeSource source = CubeSource::Panorama;
+    glm::dvec3 center{0.0};    // surroundings: the faces' camera position
+    std::string centerObject;  // surroundings: else the centre of this object's box
+};
+
 struct Environment {
     glm::dvec3 color{0.0};  // background, linear RGB
     std::string image;      // latitude-longitude image (resolved path), empty for none
     double intensity = 1.0;
+    EnvironmentCube cube;  // used only when the scene reflects
 };
 
 struct SceneObject {
@@ -65,6 +78,10 @@ struct Scene {
 Result<Scene> loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
 Result<Scene> parseScene(const std::string& text, const std::string& path,
                          const std::vector<std::string>& overrides = {});
+
+// Whether an object's material has reflectance > 0: only then is the environment cube built
+// (and the skybox draws the background from it).
+bool sceneReflects(const Scene& scene);
 
 // deriveNeeds / deriveFeatures (what a scene uses) are in features.h.
 

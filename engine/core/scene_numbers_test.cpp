@@ -140,8 +140,10 @@ TEST(SceneNumbers, ParsedDocumentEqualsNlohmannsOwn) {
         R"({"a": [1, -2, 3.5, [], {}, [[0], {"b": null}]], "c": {"d": true, "e": "\u00e9"},
             "f": 18446744073709551615, "g": -9223372036854775808, "h": 1e308, "i": [{"j": [1]}]})",
         "[]", "0", "\"x\"", "[[[[1], 2], 3], 4]"};
+    // Every scene file, those of assets/scenes/bench/ (texmap bench frames) included.
     for (const auto& entry :
-         std::filesystem::directory_iterator(TEXMAP_SOURCE_DIR "/assets/scenes")) {
+         std::filesystem::recursive_directory_iterator(TEXMAP_SOURCE_DIR "/assets/scenes")) {
+        if (!entry.is_regular_file() || entry.path().extension() != ".json") continue;
         std::ifstream in(entry.path());
         texts.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }

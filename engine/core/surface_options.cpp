@@ -6,7 +6,8 @@
 
 namespace texmap {
 
-const char* const kSurfaceOptionKeys[5] = {"lighting", "specular", "shininess", "shading", "bump"};
+const char* const kSurfaceOptionKeys[7] = {"lighting", "specular",    "shininess", "shading",
+                                           "bump",     "reflectance", "roughness"};
 
 namespace {
 
@@ -96,6 +97,16 @@ Result<SurfaceOptions> parseSurfaceOptions(const JsonReader& r) {
         return r.errorAt("bump",
                          "needs \"shading\": \"phong\" (Gouraud lights the vertices, where a "
                          "bump map has no effect)");
+    TEXMAP_TRY_ASSIGN(o.reflectance, r.number("reflectance", 0.0));
+    if (!(o.reflectance >= 0.0 && o.reflectance <= 1.0))
+        return r.errorAt("reflectance", "must be in [0, 1]");
+    TEXMAP_TRY_ASSIGN(o.roughness, r.number("roughness", 0.0));
+    if (!(o.roughness >= 0.0 && o.roughness <= 1.0))
+        return r.errorAt("roughness", "must be in [0, 1]");
+    if (o.reflectance > 0.0 && o.shading == ShadingRate::PerVertex)
+        return r.errorAt("reflectance",
+                         "needs \"shading\": \"phong\" (the reflection is looked up per "
+                         "fragment)");
     return o;
 }
 
@@ -114,6 +125,7 @@ uint32_t shadingVariant(const SurfaceOptions& o) {
                           : o.bump.source == BumpSource::Height ? gpu::kBumpHeight
                           : o.bump.source == BumpSource::Noise  ? gpu::kBumpNoise
                                                                 : gpu::kBumpNone;
+    if (o.reflectance > 0.0) v |= gpu::kShadingReflect;
     return v | (bump << gpu::kShadingBumpShift);
 }
 
@@ -121,14 +133,19 @@ std::string shadingVariantName(uint32_t variant) {
     static const char* const bumps[4] = {"no bump", "bump map", "height-map bump", "noise bump"};
     return std::string(variant & gpu::kShadingBlinnPhong ? "blinn-phong" : "lambert") + ", " +
            (variant & gpu::kShadingGouraud ? "gouraud" : "phong") + ", " +
-           bumps[(variant >> gpu::kShadingBumpShift) & gpu::kShadingBumpMask];
+           bumps[(variant >> gpu::kShadingBumpShift) & gpu::kShadingBumpMask] +
+           (variant & gpu::kShadingReflect ? ", reflects" : "");
 }
 
 std::map<std::string, std::string> shadingDefines(uint32_t variant) {
+    std::map<std::string, std::string> defines;
     const uint32_t bump = (variant >> gpu::kShadingBumpShift) & gpu::kShadingBumpMask;
-    if (bump == gpu::kBumpMap || bump == gpu::kBumpHeight) return {{"TEXMAP_BUMP_TEXTURE", "1"}};
-    if (bump == gpu::kBumpNoise) return {{"TEXMAP_BUMP_NOISE", "1"}};
-    return {};
+    if (bump == gpu::kBumpMap || bump == gpu::kBumpHeight) defines["TEXMAP_BUMP_TEXTURE"] = "1";
+    if (bump == gpu::kBumpNoise) defines["TEXMAP_BUMP_NOISE"] = "1";
+    // The environment cube's binding (kBindingEnvironmentCube) exists only where something
+    // reflects.
+    if (variant & gpu::kShadingReflect) defines["TEXMAP_REFLECT"] = "1";
+    return defines;
 }
 
 std::string surfaceOptionsKey(const SurfaceOptions& o) {
@@ -139,7 +156,9 @@ std::string surfaceOptionsKey(const SurfaceOptions& o) {
                   int(o.lighting), o.specular.x, o.specular.y, o.specular.z, o.shininess,
                   int(o.shading), int(b.source), b.strength, int(b.rawVectors), b.uvScale.x,
                   b.uvScale.y, b.scale, b.offset.x, b.offset.y, b.offset.z);
-    return text + b.file;
+    char reflect[64];
+    std::snprintf(reflect, sizeof reflect, "|%.17g|%.17g", o.reflectance, o.roughness);
+    return text + b.file + reflect;
 }
 
 void packSurfaceOptions(const SurfaceOptions& o, gpu::MaterialParams& p) {
@@ -157,6 +176,7 @@ void packSurfaceOptions(const SurfaceOptions& o, gpu::MaterialParams& p) {
                                   float(b.uvScale.y));
         p.surfaceBumpOffset = gpu::vec4(0.0f);
     }
+    p.surfaceReflect = gpu::vec4(float(o.reflectance), float(o.roughness), 0.0f, 0.0f);
 }
 
 }  // namespace texmap

@@ -11,6 +11,20 @@
 //                height: "file" (a 2D height map, its red channel), "uvScale" [su, sv]
 //                noise:  "scale" (default 1), "offset" [x, y, z] (default 0): the lecture's
 //                        noise n(q) at q = scale p + offset as the height
+//   "reflectance": k in [0, 1] (default 0): the share of the environment mirrored in the surface
+//   "roughness":   r in [0, 1] (default 0): the environment cube's mip level r (levels - 1)
+//
+// Environment mapping (reflectance k > 0; the GPU's shaders/common/reflection.glsl and the
+// reference's engine/reference/environment_cube.h are each written from this), in one space, n
+// the shading normal (bumped, when there is a bump), g the geometric normal turned towards the
+// eye, v the unit vector towards the eye:
+//   R = reflect(-v, n) = 2 (n.v) n - v
+//   if R.g < 0 (R points below the surface: grazing views, bumped normals) it is mirrored above
+//   the surface's plane: R = R - 2 (R.g) g (unit still, now R.g >= 0);
+//   E = intensity * cube(R) at LOD roughness * (levels - 1) (textureLod; the cube made from the
+//   panorama, environment.cube in the scene)
+//   colour = (1 - k) * (albedo * D + S) + k * E
+// A reflecting material is seen in the cube's faces without its reflection (one bounce).
 //
 // The formulas (the GPU's shaders/common/lighting.glsl and bump.glsl, and the CPU reference's
 // engine/reference/lighting.h and bump.h, are each written from these):
@@ -91,10 +105,12 @@ struct SurfaceOptions {
     double shininess = 32.0;    // blinn-phong
     ShadingRate shading = ShadingRate::PerFragment;
     BumpOptions bump;
+    double reflectance = 0.0;  // k in [0, 1]: colour = (1 - k) lit + k environment
+    double roughness = 0.0;    // [0, 1]: the environment cube's LOD roughness * (levels - 1)
 };
 
 // The keys parseSurfaceOptions reads; withoutSurfaceKeys removes them for the kind's parse.
-extern const char* const kSurfaceOptionKeys[5];
+extern const char* const kSurfaceOptionKeys[7];
 
 // Reads the surface options of a material object (any other key is left for the kind).
 Result<SurfaceOptions> parseSurfaceOptions(const JsonReader& material);
@@ -112,7 +128,8 @@ std::map<std::string, std::string> shadingDefines(uint32_t variant);
 // Every option, exactly (doubles to 17 digits): for keys that tell whether a material changed.
 std::string surfaceOptionsKey(const SurfaceOptions& options);
 
-// Writes the surface slots of MaterialParams (surfaceSpecular, surfaceBump, surfaceBumpOffset).
+// Writes the surface slots of MaterialParams (surfaceSpecular, surfaceBump, surfaceBumpOffset,
+// surfaceReflect).
 // The noise offset is reduced mod 256 in double (the noise's period), as the noise materials do.
 void packSurfaceOptions(const SurfaceOptions& options, gpu::MaterialParams& params);
 

@@ -6,7 +6,8 @@ namespace texmap {
 // mat4): any padding the compiler added would shift every later member on the GPU.
 static_assert(sizeof(gpu::Light) == 32);
 static_assert(sizeof(gpu::FrameUniforms) == 64 + 8 * 16 + gpu::kMaxLights * sizeof(gpu::Light));
-static_assert(sizeof(gpu::MaterialParams) == 13 * 16);
+static_assert(sizeof(gpu::MaterialParams) == 14 * 16);
+static_assert(sizeof(gpu::CubeBuildConstants) == 16);
 static_assert(sizeof(gpu::ObjectConstants) == 128,
               "push constants: 128 bytes is every device's minimum");
 static_assert(sizeof(gpu::NoiseProbeConstants) == 32);
@@ -19,7 +20,8 @@ static_assert(sizeof(gpu::RayInstance) == 2 * 64 + 7 * 16);
 static_assert(sizeof(gpu::RayBvhNode) == 3 * 16);
 static_assert(sizeof(gpu::RayTriangle) == 3 * 16);
 static_assert(sizeof(gpu::RayTriangleShading) == 4 * 16);
-static_assert(sizeof(gpu::HitRecord) == 8 * 16);
+static_assert(sizeof(gpu::HitRecord) == 10 * 16);
+static_assert(sizeof(gpu::RayTriangleTangents) == 3 * 16);
 static_assert(sizeof(gpu::ShadeQueueCount) == 16, "its first 12 bytes are the indirect dispatch");
 static_assert(sizeof(gpu::RayProbeRay) == 32);
 static_assert(sizeof(gpu::RayProbeHit) == 32);

@@ -6,8 +6,10 @@
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <map>
+#include <set>
 
 #include "../../shaders/shared/gpu_types.h"
+#include "core/tangents.h"
 
 namespace texmap {
 
@@ -65,7 +67,13 @@ Status RayGeometry::uploadMeshes(Context& ctx, const Scene& scene, const BvhBuil
     std::vector<gpu::RayBvhNode> nodes;
     std::vector<gpu::RayTriangle> triangles;
     std::vector<gpu::RayTriangleShading> shading;
+    std::vector<gpu::RayTriangleTangents> tangents;
     std::map<const Mesh*, std::pair<uint32_t, BvhBox>> roots;
+    // The tangent frames only for the meshes a bumped material lies on (leave out what the scene
+    // does not need); the buffer then runs parallel to the triangles, zero for the other meshes.
+    std::set<const Mesh*> tangentMeshes;
+    for (const Instance& inst : instances_)
+        if (inst.tangents) tangentMeshes.insert(scene.objects[inst.object].mesh.get());
     const auto start = std::chrono::steady_clock::now();
     for (Instance& inst : instances_) {
         const Mesh& mesh = *scene.objects[inst.object].mesh;
@@ -82,6 +90,8 @@ Status RayGeometry::uploadMeshes(Context& ctx, const Scene& scene, const BvhBuil
                              std::to_string(gpu::kRayStackSize));
         const uint32_t nodeOffset = uint32_t(nodes.size()), triOffset = uint32_t(triangles.size());
         for (const BvhBuildNode& n : bvh.nodes) nodes.push_back(gpuNode(n, nodeOffset, triOffset));
+        const std::vector<glm::vec4> meshFrames =
+            tangentMeshes.count(&mesh) ? meshTangents(mesh) : std::vector<glm::vec4>();
         for (uint32_t t : bvh.order) {
             const uint32_t* idx = &mesh.indices[3 * size_t(t)];
             gpu::RayTriangle tri;
@@ -97,6 +107,14 @@ Status RayGeometry::uploadMeshes(Context& ctx, const Scene& scene, const BvhBuil
             sh.v.w = 0.0f;
             triangles.push_back(tri);
             shading.push_back(sh);
+            if (tangentMeshes.empty()) continue;
+            gpu::RayTriangleTangents frames{};
+            if (!meshFrames.empty()) {
+                frames.t0 = meshFrames[idx[0]];
+                frames.t1 = meshFrames[idx[1]];
+                frames.t2 = meshFrames[idx[2]];
+            }
+            tangents.push_back(frames);
         }
         inst.root = nodeOffset;
         inst.objectBox = bvh.nodes[0].box;
@@ -109,7 +127,8 @@ Status RayGeometry::uploadMeshes(Context& ctx, const Scene& scene, const BvhBuil
     stats_.triangles = triangles.size();
     stats_.nodes = nodes.size();
     stats_.bytes = nodes.size() * sizeof(gpu::RayBvhNode) +
-                   triangles.size() * (sizeof(gpu::RayTriangle) + sizeof(gpu::RayTriangleShading));
+                   triangles.size() * (sizeof(gpu::RayTriangle) + sizeof(gpu::RayTriangleShading)) +
+                   tangents.size() * sizeof(gpu::RayTriangleTangents);
     TEXMAP_TRY_ASSIGN(meshNodes_, storageBuffer(ctx, nodes, 1, "ray mesh BVH nodes"));
     ctx.objects().describe(meshNodes_.buffer.serial(),
                            std::to_string(stats_.meshes) + " meshes, " +
@@ -119,6 +138,11 @@ Status RayGeometry::uploadMeshes(Context& ctx, const Scene& scene, const BvhBuil
     ctx.objects().describe(triangles_.buffer.serial(),
                            std::to_string(triangles.size()) + " triangles in leaf order");
     TEXMAP_TRY_ASSIGN(shading_, storageBuffer(ctx, shading, 1, "ray triangle normals and UVs"));
+    if (tangents.empty()) return Ok{};  // write() binds another buffer there; nothing reads it
+    TEXMAP_TRY_ASSIGN(tangents_, storageBuffer(ctx, tangents, 1, "ray triangle tangent frames"));
+    ctx.objects().describe(tangents_.buffer.serial(),
+                           std::to_string(tangents.size()) +
+                               " triangles' corner tangents (meshes under a bumped material)");
     return Ok{};
 }
 
@@ -132,9 +156,18 @@ Result<std::unique_ptr<RayGeometry>> RayGeometry::create(
         Instance inst;
         inst.object = o;
         inst.model = object.model;
-        inst.shape = mesh.shape == MeshShape::Sphere  ? gpu::kShapeSphere
-                     : mesh.shape == MeshShape::Plane ? gpu::kShapePlane
-                                                      : gpu::kShapeTriangles;
+        // (A probe's scene may have no materials: the default options then.)
+        const SurfaceOptions surface = object.material < scene.materials.size()
+                                           ? scene.materials[object.material].surface
+                                           : SurfaceOptions{};
+        // Gouraud lights a mesh's vertices, so a Gouraud sphere or plane is ray-cast as the
+        // triangles it tessellates (as the reference's exact-shape option does).
+        const bool exact = surface.shading != ShadingRate::PerVertex;
+        inst.shape = exact && mesh.shape == MeshShape::Sphere  ? gpu::kShapeSphere
+                     : exact && mesh.shape == MeshShape::Plane ? gpu::kShapePlane
+                                                               : gpu::kShapeTriangles;
+        inst.tangents =
+            inst.shape == gpu::kShapeTriangles && surface.bump.source != BumpSource::None;
         if (inst.shape == gpu::kShapeTriangles && mesh.triangleCount() == 0) continue;
         if (inst.shape != gpu::kShapeTriangles) inst.objectBox = shapeBox(mesh.shape);
         inst.material = uint32_t(object.material);
@@ -179,7 +212,7 @@ void RayGeometry::place(const glm::dmat4& view) {
         r.boundsMin = glm::vec4(boxes[top.order[i]].lo, 0.0f);
         r.boundsMax = glm::vec4(boxes[top.order[i]].hi, 0.0f);
         r.geometry = glm::uvec4(inst.shape, inst.root, uint32_t(inst.object), 0);
-        r.shading = glm::uvec4(inst.material, inst.queue, 0, 0);
+        r.shading = glm::uvec4(inst.material, inst.queue, inst.tangents ? 1u : 0u, 0);
         out[i] = r;
     }
 }
@@ -190,7 +223,8 @@ std::vector<BindingDesc> RayGeometry::bindings(VkShaderStageFlags stages) {
             {gpu::kBindingRayTopNodes, s, stages},
             {gpu::kBindingRayMeshNodes, s, stages},
             {gpu::kBindingRayTriangles, s, stages},
-            {gpu::kBindingRayTriangleShading, s, stages}};
+            {gpu::kBindingRayTriangleShading, s, stages},
+            {gpu::kBindingRayTriangleTangents, s, stages}};
 }
 
 void RayGeometry::write(DescriptorWriter& w, VkDescriptorSet set) const {
@@ -200,6 +234,10 @@ void RayGeometry::write(DescriptorWriter& w, VkDescriptorSet set) const {
     w.buffer(set, gpu::kBindingRayMeshNodes, s, meshNodes_.buffer);
     w.buffer(set, gpu::kBindingRayTriangles, s, triangles_.buffer);
     w.buffer(set, gpu::kBindingRayTriangleShading, s, shading_.buffer);
+    // Without a bumped triangle mesh no shader reads the tangents (RayInstance.shading.z is 0
+    // everywhere), but the binding must hold a buffer: the shading buffer serves.
+    w.buffer(set, gpu::kBindingRayTriangleTangents, s,
+             tangents_.buffer ? VkBuffer(tangents_.buffer) : VkBuffer(shading_.buffer));
 }
 
 }  // namespace texmap

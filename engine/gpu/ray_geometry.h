@@ -42,7 +42,8 @@ class RayGeometry {
 
     uint32_t instanceCount() const { return uint32_t(instances_.size()); }
     const RayGeometryStats& stats() const { return stats_; }
-    // The set-0 bindings kBindingRayInstances .. kBindingRayTriangleShading, and their writes.
+    // The set-0 bindings kBindingRayInstances .. kBindingRayTriangleShading and
+    // kBindingRayTriangleTangents, and their writes.
     static std::vector<BindingDesc> bindings(VkShaderStageFlags stages);
     void write(DescriptorWriter& writer, VkDescriptorSet set) const;
 
@@ -54,11 +55,12 @@ class RayGeometry {
         BvhBox objectBox;
         glm::dmat4 model{1.0};
         uint32_t material = 0, queue = 0;
+        bool tangents = false;  // a bumped material on a triangle mesh: its tangents are read
     };
     Status uploadMeshes(Context& ctx, const Scene& scene, const BvhBuildOptions& options);
 
     std::vector<Instance> instances_;
-    Buffer instanceBuffer_, topNodes_, meshNodes_, triangles_, shading_;
+    Buffer instanceBuffer_, topNodes_, meshNodes_, triangles_, shading_, tangents_;
     RayGeometryStats stats_;
 };
 

@@ -43,17 +43,8 @@ std::optional<double> intersectSquare(const glm::dvec3& o, const glm::dvec3& d, 
 
 }  // namespace
 
-Status checkExactShapeMaterial(const MaterialDesc& m, const std::string& where) {
-    if (m.surface.shading == ShadingRate::PerVertex)
-        return makeError(where +
-                         ": an exact shape has no vertices to light (\"shading\": "
-                         "\"gouraud\"); the compute path and its reference need "
-                         "\"phong\"");
-    if (m.surface.bump.source != BumpSource::None)
-        return makeError(where +
-                         ": an exact shape has no mesh tangent frames for the bump; the "
-                         "compute path does not bump yet");
-    return Ok{};
+MeshShape exactShape(const Mesh& mesh, const MaterialDesc& material) {
+    return material.surface.shading == ShadingRate::PerVertex ? MeshShape::Triangles : mesh.shape;
 }
 
 std::optional<double> intersectShape(MeshShape shape, const glm::dvec3& o, const glm::dvec3& d,

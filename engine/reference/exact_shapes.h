@@ -16,9 +16,11 @@
 
 namespace texmap::reference {
 
-// An exact shape has no vertices: Gouraud shading (lighting at the vertices) and bump mapping (the
-// mesh's tangent frames) need them, so a material with either is an error naming `where`.
-Status checkExactShapeMaterial(const MaterialDesc& material, const std::string& where);
+// What the exact-shape option intersects `mesh` as: its built-in shape (sphere, plane), except
+// under a Gouraud material, which lights vertices and so needs the triangles (the compute path
+// does the same, engine/gpu/ray_geometry.cpp); a bump's tangent frame on an exact shape is the
+// tangent triangle's (tangentTriangle below).
+MeshShape exactShape(const Mesh& mesh, const MaterialDesc& material);
 
 // The nearest t in [tMin, tMax] where the object-space ray o + t d (d of any length) meets the
 // shape. The sphere's roots are taken in the form that keeps their precision for a ray passing far

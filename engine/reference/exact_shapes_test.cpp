@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/scene.h"
+#include "core/tangents.h"
 #include "reference.h"
 
 namespace texmap::reference {
@@ -146,14 +147,39 @@ TEST(ExactShapes, TracerSeesTheExactSphere) {
     EXPECT_GT(std::abs(glm::length(c.worldPoint) - 1.0), 1e-3);
 }
 
-TEST(ExactShapes, GouraudAndBumpAreRefusedOnExactShapes) {
+// Gouraud lights vertices: a Gouraud sphere is traced as its triangles even with exact shapes
+// (the ray that hits the exact sphere between the facets misses), while a bumped Phong sphere stays
+// exact and gets the parametrisation's frame: dp/du along (z, 0, -x), and dp/dv downwards.
+TEST(ExactShapes, GouraudSpheresAreTracedAsTheirTriangles) {
     Scene scene = sphereScene(8, 16);
     scene.materials[0].surface.shading = ShadingRate::PerVertex;
-    auto refused = Tracer::create(scene, nullptr, 1, true);
-    ASSERT_FALSE(refused);
-    EXPECT_NE(refused.error().message.find("gouraud"), std::string::npos)
-        << refused.error().message;
-    EXPECT_TRUE(Tracer::create(scene, nullptr, 1, false)) << "the triangles have vertices";
+    auto gouraud = Tracer::create(scene, nullptr, 1, true);
+    ASSERT_TRUE(gouraud) << gouraud.error().message;
+    const double edge = std::tan(std::asin(0.25));
+    EXPECT_FALSE(gouraud->traceDirection(glm::dvec3(edge * 0.999, 0, -1)).hit)
+        << "the facets lie inside the sphere";
+    scene.materials[0].surface.shading = ShadingRate::PerFragment;
+    EXPECT_TRUE(Tracer::create(scene, nullptr, 1, true)
+                    ->traceDirection(glm::dvec3(edge * 0.999, 0, -1))
+                    .hit);
+}
+
+TEST(ExactShapes, TangentTriangleFramesFollowTheParametrisation) {
+    // The sphere at p = (sin t cos f, cos t, -sin t sin f): dp/du is 2 pi (p.z, 0, -p.x), dp/dv
+    // is pi (cos t cos f, -sin t, -cos t sin f), so bitangent = -(n x t): handedness -1.
+    const glm::dvec3 p = glm::normalize(glm::dvec3(0.3, 0.4, 0.5));
+    Mesh tri;
+    tangentTriangle(shapeSurface(MeshShape::Sphere, p), tri);
+    const std::vector<glm::vec4> frames = computeTangents(tri);
+    ASSERT_EQ(frames.size(), 3u);
+    const glm::dvec3 expected = glm::normalize(glm::dvec3(p.z, 0.0, -p.x));
+    EXPECT_NEAR(glm::length(glm::dvec3(frames[0]) - expected), 0.0, 1e-5);
+    EXPECT_EQ(frames[0].w, -1.0f);
+    // The plane: dp/du = +x; v = (1 - z) / 2 grows towards -z = +(n x t) with n = +y.
+    tangentTriangle(shapeSurface(MeshShape::Plane, glm::dvec3(0.2, 0.0, -0.4)), tri);
+    const std::vector<glm::vec4> plane = computeTangents(tri);
+    EXPECT_NEAR(glm::length(glm::dvec3(plane[0]) - glm::dvec3(1, 0, 0)), 0.0, 1e-6);
+    EXPECT_EQ(plane[0].w, 1.0f);
 }
 
 // Under ray differentials the footprint rule widens nothing; under finite differences it does,

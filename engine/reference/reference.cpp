@@ -9,7 +9,9 @@
 #include <string>
 #include <thread>
 
+#include "core/environment_faces.h"
 #include "core/tangents.h"
+#include "environment_cube.h"
 #include "exact_shapes.h"
 #include "lookup_verifier.h"
 #include "materials.h"
@@ -98,6 +100,22 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
             return makeError("environment image \"" + scene.environment.image + "\" is empty");
         tracer.environmentImage_ = environment;
     }
+    // Environment mapping: the cube only where a material reflects (environment_cube.h).
+    if (sceneReflects(scene) && scene.environment.cube.source == CubeSource::Surroundings) {
+        // The faces rendered by the reference itself (no bounds here: SampleBounds adds them).
+        Options faces;
+        faces.threads = threads;
+        faces.environment = environment;
+        faces.positionTolerance = 0.0;
+        faces.footprintBounds = false;
+        TEXMAP_TRY_ASSIGN(SurroundingsCube cube, cubeFromSurroundings(scene, faces));
+        tracer.environmentCube_ = std::make_shared<const Texture>(std::move(cube.value));
+    } else if (sceneReflects(scene)) {
+        if (!tracer.environmentImage_)
+            return makeError("a material reflects but the scene has no environment image");
+        tracer.environmentCube_ = std::make_shared<const Texture>(
+            cubeFromPanorama(*environment, scene.environment.cube.size, threads));
+    }
 
     if (scene.objects.size() >= std::numeric_limits<uint32_t>::max())
         return makeError("too many objects");
@@ -127,9 +145,8 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
         prepared.inverseLinear = glm::inverse(linear);
         prepared.normalMatrix = glm::transpose(prepared.inverseLinear);
         prepared.material = object.material;
-        prepared.exact = exactShapes ? object.mesh->shape : MeshShape::Triangles;
-        if (prepared.exact != MeshShape::Triangles)
-            TEXMAP_TRY(checkExactShapeMaterial(scene.materials[object.material], where));
+        prepared.exact = exactShapes ? exactShape(*object.mesh, scene.materials[object.material])
+                                     : MeshShape::Triangles;
         // The tangent frames both renderers use (core/tangents.h), for bumped materials only.
         if (scene.materials[object.material].surface.bump.source != BumpSource::None) {
             auto& cached = tangents[object.mesh.get()];
@@ -187,6 +204,11 @@ Sample Tracer::trace(double px, double py, int width, int height, int samplesPer
 
 glm::dvec3 Tracer::background(const glm::dvec3& direction) const {
     if (!environmentImage_) return environment_.color;
+    // The skybox: a scene that reflects draws its background from the cube, at level 0.
+    // (A cube of the surroundings holds the scene's objects: no skybox from it.)
+    if (environmentCube_ && environment_.cube.source == CubeSource::Panorama)
+        return environment_.intensity *
+               glm::dvec3(sampleLod(*environmentCube_, cubeSampler(), direction, 0.0));
     const glm::dvec2 uv = latLongCoordinates(direction);
     return environment_.intensity * sampleLatLong(*environmentImage_, uv.x, uv.y);
 }
@@ -360,6 +382,19 @@ Sample Tracer::shade(const glm::dvec3& direction, const RayDifferential* differe
     sample.irradiance = terms.diffuse;
     sample.specular = terms.specular;
     sample.color = sample.albedo * terms.diffuse + terms.specular;
+    // Environment mapping (core/surface_options.h): colour = (1 - k) lit + k E(R).
+    const SurfaceOptions& options = materials_[object.material].surface;
+    if (options.reflectance > 0.0 && environmentCube_) {
+        sample.reflectance = options.reflectance;
+        sample.reflected =
+            reflectionDirection(surface.viewDirection, sample.normal, surface.geometricNormal);
+        sample.reflectionLod = options.roughness * double(environmentCube_->levels.size() - 1);
+        sample.environment =
+            environment_.intensity * glm::dvec3(sampleLod(*environmentCube_, cubeSampler(),
+                                                          sample.reflected, sample.reflectionLod));
+        sample.color =
+            (1.0 - sample.reflectance) * sample.color + sample.reflectance * sample.environment;
+    }
     // A bumped normal that fell back to the triangle's plane (a zero perturbed normal,
     // reference/bump.h) is constant per triangle: the triangle's edges are then shading
     // discontinuities, as a crease's are, and the GPU's pixel may fall on either side.
@@ -375,9 +410,15 @@ glm::dvec3 Tracer::bumpedShadingNormal(const Object& object, const RayHit& hit,
                                        const SurfaceHit& surface, const glm::dvec3& normal) const {
     const BumpOptions& bump = materials_[object.material].surface.bump;
     if (bump.source == BumpSource::None || !object.tangents) return normal;
-    const uint32_t* index = &object.mesh->indices[3 * size_t(hit.triangle)];
+    // An exact shape's frame is its tangent triangle's (exact_shapes.h): Lengyel's rule
+    // (core/tangents.h) on its linear UV map gives dp/du of the parametrisation at the hit.
+    const Mesh& mesh = hitMesh(hit);
+    const std::vector<glm::vec4> exactFrames =
+        object.exact != MeshShape::Triangles ? computeTangents(mesh) : std::vector<glm::vec4>();
+    const uint32_t* index = &mesh.indices[3 * size_t(hit.triangle)];
     const glm::dvec3 b = hit.barycentric;
-    const std::vector<glm::vec4>& t = *object.tangents;
+    const std::vector<glm::vec4>& t =
+        object.exact != MeshShape::Triangles ? exactFrames : *object.tangents;
     // The tangent is a direction in the surface: it moves with the model's linear part (not the
     // normal matrix); a mirroring model flips the frame's handedness.
     const glm::dvec4 tangent = b.x * glm::dvec4(t[index[0]]) + b.y * glm::dvec4(t[index[1]]) +
@@ -493,10 +534,41 @@ class SampleBounds {
             environmentSampler_.wrapV = Wrap::ClampToEdge;
             backgroundPrecision_ = texturePrecision_;
             backgroundPrecision_.absoluteCoordError = std::ldexp(1.0, -11);
+            // The GPU's cube holds, per texel, a lookup of the panorama with the background's
+            // precision (the conversion pass computes the same atan/acos): its legal texels lie
+            // between these two cubes (environment_cube.h).
+            if (tracer.environmentCube() && scene.environment.cube.source == CubeSource::Panorama) {
+                reflects_ = skybox_ = true;
+                cubeBounds_ =
+                    cubeBoundsFromPanorama(*options.environment, scene.environment.cube.size,
+                                           backgroundPrecision_, options.threads);
+                // The cube lookup's direction: the CTS's cube precision (10 bits a coordinate,
+                // vktTextureFilteringTests), which covers the float direction's rounding (about
+                // 1e-6) and the normal's change under the rasterizer's vertex snapping (2^-8
+                // pixel: about 2e-4 rad on a sphere 50 pixels wide).
+                cubePrecision_ = texturePrecision_;
+                cubePrecision_.coordBits = 10;
+                // The skybox's direction comes from the camera basis in float only (a few ulps,
+                // well inside 20 bits: LookupPrecision's default, the CTS's for 2D lookups).
+                skyboxPrecision_ = texturePrecision_;
+            }
         }
     }
 
-    bool needed() const { return noise_ || textures_ || background_; }
+    bool needed() const { return noise_ || textures_ || background_ || reflects_; }
+
+    // A cube of the surroundings: the GPU's faces are frames held to the reference's bounds, so
+    // its texels lie between the faces' lower and upper frames (environment_cube.h).
+    void addSurroundings(const Scene& scene, const Options& options) {
+        if (!tracer_.environmentCube() || scene.environment.cube.source != CubeSource::Surroundings)
+            return;
+        auto cube = cubeFromSurroundings(scene, options);
+        if (!cube) return;  // Tracer::create made the same faces without error
+        reflects_ = true;
+        cubeBounds_ = std::move(cube->bounds);
+        cubePrecision_ = texturePrecision_;
+        cubePrecision_.coordBits = 10;  // as for the panorama's cube (above)
+    }
 
     // Returns the BoundRule bits of the rules that widened [low, high] beyond the sample.
     uint8_t widen(double px, double py, int width, int height, glm::dvec3& low,
@@ -518,8 +590,10 @@ class SampleBounds {
         // Ray differentials leave no interval of footprints (FootprintRule).
         if (noise_ && options_.footprint == FootprintRule::FiniteDifferences)
             apply(kRuleFootprint, [&] { widenFootprint(px, py, width, height, low, high); });
-        if (textures_)
-            apply(kRuleTexture, [&] { widenTexture(px, py, width, height, centre, low, high); });
+        // The texture's and the reflection's lookups together: colour = (1 - k) (albedo D + S) +
+        // k E, each lookup over its legal range (both are texture lookups: kRuleTexture).
+        if (textures_ || (reflects_ && centre.reflectance > 0.0))
+            apply(kRuleTexture, [&] { widenSurface(px, py, width, height, centre, low, high); });
         return rules;
     }
 
@@ -551,7 +625,27 @@ class SampleBounds {
     // times the sample's irradiance. Anisotropic materials are implementation-defined and are
     // only checked differentially (tests/anisotropy_test.cpp), so they get the hull over a LOD
     // interval reaching down by log2(maxAnisotropy).
-    void widenTexture(double px, double py, int width, int height, const Sample& centre,
+    void widenSurface(double px, double py, int width, int height, const Sample& centre,
+                      glm::dvec3& low, glm::dvec3& high) const {
+        glm::dvec3 litLow = centre.albedo * centre.irradiance + centre.specular, litHigh = litLow;
+        if (textures_) textureRange(px, py, width, height, centre, litLow, litHigh);
+        glm::dvec3 environmentLow = centre.environment, environmentHigh = centre.environment;
+        if (reflects_ && centre.reflectance > 0.0) {
+            const auto range = cubeLookupRange(
+                cubeBounds_, centre.reflected,
+                widenLodRange({centre.reflectionLod, centre.reflectionLod}, cubePrecision_),
+                cubePrecision_);
+            environmentLow = scene_.environment.intensity * range.first;
+            environmentHigh = scene_.environment.intensity * range.second;
+        }
+        const double k = centre.reflectance;
+        low = glm::min(low, (1.0 - k) * litLow + k * environmentLow);
+        high = glm::max(high, (1.0 - k) * litHigh + k * environmentHigh);
+    }
+
+    // The lit colour's range over the texture's legal lookups (albedo * D + S; unchanged where
+    // the material has no texture lookup).
+    void textureRange(double px, double py, int width, int height, const Sample& centre,
                       glm::dvec3& low, glm::dvec3& high) const {
         const size_t material = scene_.objects[centre.object].material;
         const MaterialDesc& m = scene_.materials[material];
@@ -595,6 +689,14 @@ class SampleBounds {
     // of the reference's in u and v (LookupPrecision::absoluteCoordError), times the intensity.
     void widenBackground(double px, double py, int width, int height, glm::dvec3& low,
                          glm::dvec3& high) const {
+        if (skybox_) {  // the skybox: the cube at level 0
+            const auto range =
+                cubeLookupRange(cubeBounds_, tracer_.rayDirection(px, py, width, height),
+                                widenLodRange({0.0, 0.0}, skyboxPrecision_), skyboxPrecision_);
+            low = glm::min(low, scene_.environment.intensity * range.first);
+            high = glm::max(high, scene_.environment.intensity * range.second);
+            return;
+        }
         const glm::dvec2 uv = latLongCoordinates(tracer_.rayDirection(px, py, width, height));
         const auto range = legalRange(environment_, environmentSampler_, glm::dvec3(uv, 0.0),
                                       {0.0, 0.0}, backgroundPrecision_);
@@ -605,8 +707,9 @@ class SampleBounds {
     const Tracer& tracer_;
     const Scene& scene_;
     const Options& options_;
-    bool noise_ = false, textures_ = false, background_ = false;
-    LookupPrecision texturePrecision_, backgroundPrecision_;
+    bool noise_ = false, textures_ = false, background_ = false, reflects_ = false, skybox_ = false;
+    LookupPrecision texturePrecision_, backgroundPrecision_, cubePrecision_, skyboxPrecision_;
+    CubeBounds cubeBounds_;
     Texture environment_;
     SamplerState environmentSampler_;
 };
@@ -615,7 +718,8 @@ class SampleBounds {
 // pass (each sample traced once for all the rules).
 void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& options, Frame& frame,
                      int threads) {
-    const SampleBounds bounds(tracer, scene, options);
+    SampleBounds bounds(tracer, scene, options);
+    bounds.addSurroundings(scene, options);
     if (!bounds.needed()) return;
     const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
     auto boundRow = [&](int y) {

@@ -16,6 +16,7 @@
 #include "core/scene.h"
 #include "lighting.h"
 #include "materials.h"
+#include "sampler.h"
 
 namespace texmap::reference {
 
@@ -90,6 +91,12 @@ struct Sample {
     glm::dvec2 uv{0.0}, dUVdx{0.0}, dUVdy{0.0};  // mesh UV and its change per sample step
     glm::dvec3 irradiance{0.0};  // colour = albedo * irradiance + specular (surface_options.h)
     glm::dvec3 specular{0.0};    // the Blinn-Phong term (0 for Lambert)
+    // Environment mapping (core/surface_options.h): colour = (1 - k) (albedo irradiance +
+    // specular) + k environment, with E = intensity * cube(reflected) at reflectionLod.
+    double reflectance = 0.0;
+    glm::dvec3 reflected{0.0};  // world space, unit
+    double reflectionLod = 0.0;
+    glm::dvec3 environment{0.0};
     // Object-space footprint (SurfaceHit::dPdx/dPdy): zero without ray differentials, infinite
     // where a differential ray is parallel to the triangle's plane or meets it behind the camera.
     glm::dvec3 dPdx{0.0}, dPdy{0.0};
@@ -138,6 +145,8 @@ class Tracer {
                                                                int height,
                                                                int samplesPerAxis) const;
     const MaterialContext& materialContext() const { return *materialContext_; }
+    // The environment cube (environment_cube.h), or null when the scene reflects nothing.
+    const Texture* environmentCube() const { return environmentCube_.get(); }
 
   private:
     struct Object {
@@ -183,6 +192,7 @@ class Tracer {
     std::vector<uint32_t> exactObjects_;  // objects intersected as exact shapes
     std::shared_ptr<const MaterialContext> materialContext_;
     std::shared_ptr<const BumpTextures> bumpTextures_;
+    std::shared_ptr<const Texture> environmentCube_;
 };
 
 // Latitude-longitude coordinates of a direction: with d = normalize(direction),

@@ -95,18 +95,18 @@ vec3 heightPerturbed(MaterialParams m, BumpFrame f, vec2 uv) {
 // The noise's analytic gradient: h = n(scale p + offset) (Hermite, the lecture's weight), G its
 // view-space gradient (the normal matrix takes object-space gradients, which are covectors, to
 // view space); n' = N - s (G - (G.N) N).
-vec3 noisePerturbed(MaterialParams m, BumpFrame f, SurfacePoint s) {
+vec3 noisePerturbed(MaterialParams m, BumpFrame f, SurfacePoint s, mat3 normalMatrix) {
     float scale = m.surfaceBump.z;
     vec4 n = perlinNoiseWithGradient(scale * s.objectPosition + m.surfaceBumpOffset.xyz, false);
-    mat3 normalMatrix = mat3(object.normalColumns[0].xyz, object.normalColumns[1].xyz,
-                             object.normalColumns[2].xyz);
     vec3 g = normalMatrix * (scale * n.yzw);
     return f.normal - m.surfaceBump.x * (g - dot(g, f.normal) * f.normal);
 }
 #endif
 
-// The bumped shading normal for the variant's source `bump` (kBump*).
-vec3 bumpedNormal(MaterialParams m, SurfacePoint s, vec3 normal, vec4 tangent, uint bump) {
+// The bumped shading normal for the variant's source `bump` (kBump*); `normalMatrix` takes
+// object-space covectors to view space (the object's, or on the compute path the instance's).
+vec3 bumpedNormal(MaterialParams m, SurfacePoint s, vec3 normal, vec4 tangent, uint bump,
+                  mat3 normalMatrix) {
     BumpFrame f = bumpFrame(normal, tangent, s.geometricNormal);
     vec3 perturbed = normal;
 #ifdef TEXMAP_BUMP_TEXTURE
@@ -114,7 +114,7 @@ vec3 bumpedNormal(MaterialParams m, SurfacePoint s, vec3 normal, vec4 tangent, u
     if (bump == kBumpHeight) perturbed = heightPerturbed(m, f, s.uv);
 #endif
 #ifdef TEXMAP_BUMP_NOISE
-    if (bump == kBumpNoise) perturbed = noisePerturbed(m, f, s);
+    if (bump == kBumpNoise) perturbed = noisePerturbed(m, f, s, normalMatrix);
 #endif
     return finishBump(f, perturbed);
 }

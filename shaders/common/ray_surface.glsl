@@ -17,6 +17,9 @@
 layout(std430, set = 0, binding = kBindingRayTriangleShading) readonly buffer RayShadingBlock {
     RayTriangleShading rayTriangleShading[];
 };
+layout(std430, set = 0, binding = kBindingRayTriangleTangents) readonly buffer RayTangentBlock {
+    RayTriangleTangents rayTriangleTangents[];
+};
 
 const float kHugeFootprint = 1e15;  // squares stay finite in float32
 // Keeps x^2 + z^2 and 1 - y^2 off zero at the sphere's poles (as mapping.glsl's kPoleGuard).
@@ -81,6 +84,21 @@ vec2 sphereUv(vec3 p) {
     return vec2(min(u, 1.0), acos(clamp(p.y, -1.0, 1.0)) / kPi);
 }
 
+// The object-space tangent frame at the hit (xyz: direction of increasing u, w: handedness, as
+// core/tangents.h defines them), zero where the instance has none. A triangle mesh: its corners'
+// frames, interpolated as the raster path's vertex outputs are. The exact shapes, from their
+// parametrisations (exact_shapes.h): the sphere's dp/du is 2 pi (p.z, 0, -p.x) and its dp/dv
+// (increasing theta) points along -(n x t), so w = -1; the plane's dp/du is +x and its dp/dv is
+// -z = +(n x t) with n = +y, so w = +1. At the sphere's poles t is zero and the bump frame falls
+// back to orthonormalTangent, as the reference's degenerate-UV rule does.
+vec4 objectTangent(uint shape, uint tangents, uint triangle, vec2 b, vec3 p) {
+    if (shape == kShapeSphere) return vec4(p.z, 0.0, -p.x, -1.0);
+    if (shape == kShapePlane) return vec4(1.0, 0.0, 0.0, 1.0);
+    if (tangents == 0u) return vec4(0.0);
+    RayTriangleTangents t = rayTriangleTangents[triangle];
+    return (1.0 - b.x - b.y) * t.t0 + b.x * t.t1 + b.y * t.t2;
+}
+
 // The hit's surface; d, dx, dy: view-space directions of the pixel's ray and its neighbours'.
 HitRecord surfaceAt(RayHit hit, vec3 d, vec3 dx, vec3 dy) {
     RayInstance inst = rayInstances[hit.instance];
@@ -130,7 +148,14 @@ HitRecord surfaceAt(RayHit hit, vec3 d, vec3 dx, vec3 dy) {
     r.normal = vec4(normalMatrix * g.n, 0.0);
     vec3 geometric = normalize(normalMatrix * g.plane);
     r.geometricNormal = vec4(dot(geometric, d) > 0.0 ? -geometric : geometric, 0.0);
-    r.ids = uvec4(inst.geometry.z, inst.shading.x, 0u, 0u);
+    // The tangent moves with objectToView's linear part; a mirroring transform flips the
+    // frame's handedness (as surface.vert.glsl does).
+    mat3 linear = mat3(inst.objectToView);
+    vec4 t = objectTangent(shape, inst.shading.z, hit.triangle, hit.barycentric, g.p);
+    r.tangent = vec4(linear * t.xyz, determinant(linear) < 0.0 ? -t.w : t.w);
+    r.barycentric = vec4(hit.barycentric, 0.0, 0.0);
+    r.ids = uvec4(inst.geometry.z, inst.shading.x, hit.instance,
+                  shape == kShapeTriangles ? hit.triangle : 0u);
     return r;
 }
 

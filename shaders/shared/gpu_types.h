@@ -32,6 +32,9 @@ TEXMAP_CONST kBumpNone = 0u;
 TEXMAP_CONST kBumpMap = 1u;     // a 2D texture of vectors in the tangent frame, added to N
 TEXMAP_CONST kBumpHeight = 2u;  // a 2D height map's gradient (central differences)
 TEXMAP_CONST kBumpNoise = 3u;   // the analytic gradient of the lecture's noise
+// Bit 4: the material reflects the environment cube (reflectance > 0;
+// shaders/common/reflection.glsl).
+TEXMAP_CONST kShadingReflect = 16u;
 
 TEXMAP_CONST kLightDirectional = 0u;
 TEXMAP_CONST kLightPoint = 1u;
@@ -47,6 +50,9 @@ TEXMAP_CONST kBindingFrame = 0u;        // uniform FrameUniforms
 TEXMAP_CONST kBindingMaterials = 1u;    // storage buffer MaterialParams[]
 TEXMAP_CONST kBindingEnvironment = 2u;  // sampler2D, latitude-longitude environment
 TEXMAP_CONST kBindingNoiseTables = 3u;  // uniform NoiseTablesGpu (scenes with noise materials)
+// samplerCube: the environment cube map (only in scenes whose materials reflect; after the
+// compute path's bindings 4-16).
+TEXMAP_CONST kBindingEnvironmentCube = 17u;
 // Set 1: the material's own texture (an image, a volume, or a baked noise field, sampled by the
 // surface pass; the bake pass writes the baked field through the same binding).
 TEXMAP_CONST kBindingMaterialTexture = 0u;
@@ -123,6 +129,9 @@ struct MaterialParams {
     // noise's scale (noise).
     vec4 surfaceBump;
     vec4 surfaceBumpOffset;  // xyz: the noise's offset, reduced mod 256
+    // x = reflectance k (colour = (1 - k) lit + k environment), y = roughness (the cube's LOD is
+    // roughness * (levels - 1)); zero where the material reflects nothing.
+    vec4 surfaceReflect;
 };
 
 // The lecture's noise tables (engine/core/noise_tables.h): G as float, P packed four to a uvec4
@@ -170,6 +179,17 @@ struct TextureProbeConstants {  // push constants of shaders/texture_probe.comp.
     uvec4 counts;               // x = lookups, y = mip levels of the 2D texture
 };
 
+// The environment cube's build passes (engine/gpu/environment_cube.h): set 1 of the panorama
+// conversion and of the mip passes (compute, kCubeGroupSize^2 texels of one face a workgroup).
+TEXMAP_CONST kBindingCubeTarget = 0u;  // storage image2DArray rgba32f: the level written, 6 layers
+TEXMAP_CONST kBindingCubeSource = 1u;  // storage image2DArray rgba32f: the level above (mips)
+TEXMAP_CONST kCubeGroupSize = 8u;
+struct CubeBuildConstants {  // push constants of shaders/cube_*.comp.glsl
+    uvec4 size;              // x = face size of the level written, y = that level
+};
+// The cube probe (engine/gpu/cube_probe.h): textureLod of a cube map at directions (coord.xyz,
+// coord.w = LOD), with TextureProbeLookup and TextureProbeConstants.
+
 // The compute path (engine/gpu/features/ray_cast.h, wavefront_shade.h, compute_output.h): its
 // set-0 bindings, after the ones both paths have.
 TEXMAP_CONST kBindingRayFrame = 4u;      // uniform RayFrame
@@ -182,6 +202,9 @@ TEXMAP_CONST kBindingHitRecords = 10u;         // storage HitRecord[], one per p
 TEXMAP_CONST kBindingShadeQueues = 11u;        // storage uint[]: per queue, the band's pixel slots
 TEXMAP_CONST kBindingShadeQueueCounts = 12u;   // storage ShadeQueueCount[], also dispatch-indirect
 TEXMAP_CONST kBindingComputeFrame = 13u;       // storage image rgba32f: the frame being shaded
+// storage RayTriangleTangents[], the same order; only where a bumped material uses a triangle
+// mesh (RayInstance.shading.z), else one empty entry.
+TEXMAP_CONST kBindingRayTriangleTangents = 16u;
 // RayInstance.geometry.x: what the instance's ray test is.
 TEXMAP_CONST kShapeTriangles = 0u;  // its mesh's tree (watertight triangles)
 TEXMAP_CONST kShapeSphere = 1u;     // the unit sphere, exactly (core/mesh.h, MeshShape)
@@ -210,7 +233,9 @@ struct RayInstance {
     vec4 boundsMin;         // xyz: the object's view-space box, padded outward
     vec4 boundsMax;
     uvec4 geometry;  // x = shape (kShape*), y = root of its mesh tree, z = scene object
-    uvec4 shading;   // x = material, y = shade queue
+    // x = material, y = shade queue, z = 1 when the mesh's tangents are in
+    // RayTriangleTangents (a bumped material on a triangle mesh)
+    uvec4 shading;
 };
 
 // A node of a bounding-volume hierarchy (core/bvh_build.h): an interior node (links.y == 0) has
@@ -229,6 +254,10 @@ struct RayTriangleShading {
     vec4 n0, n1, n2;  // xyz: the corners' normals; w: their u
     vec4 v;           // xyz: the corners' v
 };
+// The corners' tangent frames (core/tangents.h): xyz the tangent, w = +-1 the handedness.
+struct RayTriangleTangents {
+    vec4 t0, t1, t2;
+};
 
 // What the ray-cast pass found at one pixel of a band, everything a material needs (the GLSL
 // SurfacePoint, shaders/common/surface_point.glsl), derivatives from ray differentials.
@@ -240,7 +269,13 @@ struct HitRecord {
     vec4 viewPosition;     // xyz
     vec4 normal;           // xyz: the interpolated (or exact) normal in view space, not unit
     vec4 geometricNormal;  // xyz: unit, view space, facing the viewer
-    uvec4 ids;             // x = scene object, y = material
+    // xyz: the tangent (direction of increasing u) in view space, not unit; w = +-1 the
+    // handedness (bitangent = w n x t); zero where the material has no bump
+    vec4 tangent;
+    vec4 barycentric;  // xy: the weights of the triangle's corners 1 and 2 (triangle meshes)
+    // x = scene object, y = material, z = instance (rayInstances), w = triangle (rayTriangles;
+    // triangle meshes only)
+    uvec4 ids;
 };
 
 // One shade queue's length and the indirect dispatch over it (VkDispatchIndirectCommand).

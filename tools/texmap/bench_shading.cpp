@@ -25,9 +25,12 @@ struct Timing {
 };
 
 Result<Timing> timeFrames(Context& ctx, ShaderCompiler& compiler, const std::string& path,
-                          const Variant& variant, int width, int height) {
+                          const Variant& variant, int width, int height, RenderPath renderPath) {
     TEXMAP_TRY_ASSIGN(Scene scene, loadScene(path, variant.overrides));
-    TEXMAP_TRY_ASSIGN(std::unique_ptr<Renderer> renderer, Renderer::create(ctx, compiler, scene));
+    RendererOptions options;
+    options.path = renderPath;
+    TEXMAP_TRY_ASSIGN(std::unique_ptr<Renderer> renderer,
+                      Renderer::create(ctx, compiler, scene, options));
     // One capture for all frames, so that the target is made once (outside the timestamps).
     FrameCapture capture(*renderer);
     Timing time;
@@ -48,13 +51,13 @@ Result<Timing> timeFrames(Context& ctx, ShaderCompiler& compiler, const std::str
 
 // One table: each variant's best and median warm frame, and its ratio to the first variant.
 Status table(Context& ctx, ShaderCompiler& compiler, const char* file,
-             const std::vector<Variant>& variants, int width, int height) {
+             const std::vector<Variant>& variants, int width, int height, RenderPath renderPath) {
     const std::string path = std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/" + file;
     std::printf("\n%s at %dx%d: GPU time of the draws, best and median of %d warm frames\n", file,
                 width, height, kRepeats);
     double unitMs = 0;
     for (const Variant& v : variants) {
-        TEXMAP_TRY_ASSIGN(Timing t, timeFrames(ctx, compiler, path, v, width, height));
+        TEXMAP_TRY_ASSIGN(Timing t, timeFrames(ctx, compiler, path, v, width, height, renderPath));
         if (&v == &variants.front()) unitMs = t.bestMs;
         std::printf("  %-34s %8.2f ms  (median %7.2f)  x %.2f of %s   (cold %.1f ms)\n", v.name,
                     t.bestMs, t.medianMs, unitMs > 0 ? t.bestMs / unitMs : 0.0,
@@ -101,12 +104,14 @@ std::vector<Variant> shadingVariants() {
 
 }  // namespace
 
-int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int height) {
+int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int height,
+                        RenderPath path) {
     const char* lpThreads = std::getenv("LP_NUM_THREADS");
-    std::printf("frames of %dx%d; LP_NUM_THREADS=%s\n", width, height,
+    std::printf("frames of %dx%d on the %s path; LP_NUM_THREADS=%s\n", width, height,
+                path == RenderPath::Compute ? "compute" : "raster",
                 lpThreads ? lpThreads : "(unset: all cores)");
-    Status status = table(ctx, compiler, "bump.json", bumpVariants(), width, height);
-    if (status) status = table(ctx, compiler, "phong.json", shadingVariants(), width, height);
+    Status status = table(ctx, compiler, "bump.json", bumpVariants(), width, height, path);
+    if (status) status = table(ctx, compiler, "phong.json", shadingVariants(), width, height, path);
     if (!status) {
         std::fprintf(stderr, "texmap: bench shading: %s\n", status.error().message.c_str());
         return 1;

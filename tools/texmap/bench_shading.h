@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gpu/device.h"
+#include "gpu/render_path.h"
 #include "gpu/shaders.h"
 
 namespace texmap {
@@ -11,7 +12,8 @@ namespace texmap {
 // Prints the tables to stdout for `width` x `height` frames (`texmap bench shading` passes 1280 x
 // 720 unless --size says otherwise). Returns 0, or 1 after printing an error to stderr. The
 // caller opens the device (validation off unless asked for), prints the device line and checks
-// validation messages afterwards.
-int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int height);
+// validation messages afterwards. `path`: the render path of every frame (--path).
+int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int height,
+                        RenderPath path = RenderPath::Raster);
 
 }  // namespace texmap

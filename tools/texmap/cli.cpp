@@ -10,7 +10,7 @@ const Clock::time_point gStart = Clock::now();
 
 const char* const kUsage = R"(usage:
   texmap render SCENE [--size WxH] [--out FILE.png|.exr] [--spp N] [--frames N] [--defect NAME]
-                [common options]
+                [--wireframe] [common options]
   texmap reference SCENE [--size WxH] [--out FILE.exr|.png] [--spp N] [--threads N] [--set KEY=VALUE]
   texmap compare ACTUAL EXPECTED [--threshold T] [--diff FILE] [--no-discontinuities]
   texmap explain SCENE [common options]
@@ -23,8 +23,12 @@ const char* const kUsage = R"(usage:
   texmap bench filtering [--size WxH] [--device D]   (WxH lookups, default 2048x2048; likewise)
   texmap bench report [SCENE...] [--short] [--shard I/N] [--out DIR]   (error against run time)
   texmap bench merge SHARD.csv... [--out DIR]   (texmap bench report --help has the options)
-  texmap bench shading [--size WxH] [--device D]   (bump.json and phong.json frames, 1280x720)
+  texmap bench shading [--size WxH] [--path P]   (bump.json and phong.json frames, 1280x720)
+  texmap bench envmap [--device D]   (the environment cube's build by face size, GPU time)
   texmap bench meshes [--size WxH] [--frames N]   (glTF load, indexed vs soup, globe mipmaps)
+  texmap bench paths [SCENE...] [--size WxH] [--frames N] [--out FILE.csv]   (raster vs compute)
+  texmap bench frames [--frames N] [--size WxH] [--target rgba8|rgba32f] [--no-glmark2]
+                [--glmark2-seconds S] [--row TEXT]   (assets/scenes/bench/ beside glmark2)
 common options:
   --device NAME|INDEX   Vulkan device (default: the CPU device, lavapipe, else the first)
   --validate            require VK_LAYER_KHRONOS_validation (the default, but for benchmarks)
@@ -33,13 +37,16 @@ common options:
   --shaders DIR         GLSL source directory (default: TEXMAP_SHADER_DIR or the source tree)
   --cache DIR           SPIR-V cache directory (default: TEXMAP_CACHE_DIR or ~/.cache/texmap/spirv)
   --path raster|compute rasterize (default) or cast rays in compute shaders (render, explain,
-                        view, reference: the compute path's exact shapes and footprint rule)
+                        view, bench shading, reference: the compute path's exact shapes and
+                        footprint rule; bench paths measures both)
 --spp N takes a square (1, 4, 9, 16, ...): the frame is rendered sqrt(N) times larger per axis and
 box-filtered. --threshold is in 1/255 units of the sRGB-encoded value (default 2).
 --check (render) prints the frame's RMSE and maximum error against the CPU reference (k = 8,
 cached; texmap bench report --help has the cache).
 --soup draws every mesh un-indexed (three vertices per triangle, vkCmdDraw) instead of indexed
 with shared vertices: the same picture (render, explain, view).
+--wireframe draws the surfaces as lines, their triangles' edges (polygon mode LINE: the device's
+fillModeNonSolid; raster path only) (render, explain, view; the viewer's W key).
 --defect NAME injects a deliberate GPU-side defect (the tests' sabotage list; --defect list prints
 it) to see the comparison with the reference fail.
 --sync-validation turns on the validation layer's synchronization validation too (the tests).
@@ -122,6 +129,8 @@ Result<Args> parseArgs(int argc, char** argv) {
             a.check = true;
         } else if (arg == "--soup") {
             a.soup = true;
+        } else if (arg == "--wireframe") {
+            a.wireframe = true;
         } else if (arg == "--path") {
             TEXMAP_TRY_ASSIGN(std::string v, value("--path"));
             TEXMAP_TRY_ASSIGN(a.path, parseRenderPath(v));
@@ -179,6 +188,7 @@ RendererOptions rendererOptions(const Args& a) {
     RendererOptions options;
     options.defects.insert(a.defects.begin(), a.defects.end());
     options.soup = a.soup;
+    options.wireframe = a.wireframe;
     options.path = a.path;
     return options;
 }

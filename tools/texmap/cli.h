@@ -38,7 +38,8 @@ struct Args {
     double threshold = 2.0;
     bool discontinuities = true;
     std::vector<std::string> defects;
-    bool soup = false;  // --soup: every mesh drawn un-indexed, three vertices per triangle
+    bool soup = false;       // --soup: every mesh drawn un-indexed, three vertices per triangle
+    bool wireframe = false;  // --wireframe: the surfaces drawn as lines (RendererOptions)
     RenderPath path = RenderPath::Raster;  // --path raster|compute (gpu/render_path.h)
     bool check = false;  // render --check: the error against the CPU reference (render_check.h)
     // The viewer and hot reload (view.h): texmap view, texmap render --watch.
@@ -51,6 +52,7 @@ struct Args {
     bool help = false;                      // view --help
     std::string screenshot;                 // --screenshot FILE
     int resizeWidth = 0, resizeHeight = 0;  // --resize WxH
+    std::string keys;                       // --keys KEYS (upper case)
     int reloadEvery = 0;                    // --reload-every K
     std::string snapshots;                  // --snapshots DIR
 };

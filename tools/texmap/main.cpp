@@ -4,9 +4,12 @@
 #include <exception>
 #include <string>
 
+#include "bench_envmap.h"
 #include "bench_filtering.h"
+#include "bench_frames.h"
 #include "bench_meshes.h"
 #include "bench_noise.h"
+#include "bench_paths.h"
 #include "bench_report.h"
 #include "bench_shading.h"
 #include "commands.h"
@@ -20,12 +23,16 @@ using namespace texmap::cli;
 int runBench(const Args& args) {
     if (args.positional.size() == 1 && args.positional[0] == "meshes")
         return commandBenchMeshes(args);
+    if (args.positional.size() == 1 && args.positional[0] == "envmap")
+        return commandBenchEnvmap(args);
+    // paths takes the scenes to measure after its name (none: every example scene).
+    if (!args.positional.empty() && args.positional[0] == "paths") return commandBenchPaths(args);
     if (args.positional.size() != 1 ||
         (args.positional[0] != "noise" && args.positional[0] != "filtering" &&
          args.positional[0] != "shading"))
         return fail(
-            "bench takes one benchmark name: noise, filtering, shading or meshes (or report, "
-            "merge)\n" +
+            "bench takes one benchmark name: noise, filtering, shading, meshes or frames (or "
+            "report, merge)\n" +
                 std::string(kUsage),
             kExitUsage);
     Args a = args;
@@ -36,7 +43,7 @@ int runBench(const Args& args) {
     if (!gpu) return fail(gpu.error().message);
     printDevice(*gpu->context);
     const int status =
-        frames ? commandBenchShading(*gpu->context, *gpu->compiler, a.width, a.height)
+        frames ? commandBenchShading(*gpu->context, *gpu->compiler, a.width, a.height, a.path)
         : a.positional[0] == "noise"
             ? commandBenchNoise(*gpu->context, *gpu->compiler, a.width, a.height)
             : commandBenchFiltering(*gpu->context, *gpu->compiler, a.width, a.height);
@@ -52,6 +59,8 @@ int run(int argc, char** argv) {
     const std::string command = argv[1];
     if (command == "bench" && argc > 2 && isReportCommand(argv[2]))
         return commandBenchReport(argc, argv);
+    if (command == "bench" && argc > 2 && isFramesCommand(argv[2]))
+        return commandBenchFrames(argc, argv);
     auto args = parseArgs(argc, argv);
     if (!args) return fail(args.error().message + "\n" + kUsage, kExitUsage);
     if (command == "render") return commandRender(*args);

@@ -142,6 +142,7 @@ Result<Frame> renderReference(const Scene& scene, const ReferenceRequest& r) {
     options.width = r.width;
     options.height = r.height;
     options.samplesPerAxis = r.samplesPerAxis;
+    options.exactShapes = r.exactShapes;
     options.positionTolerance = 0.0;  // the picture only: no bounds
     options.footprintBounds = false;
     Frame environment;
@@ -177,7 +178,7 @@ Result<std::string> ReferenceCache::key(const ReferenceRequest& r) const {
     h.add(sceneText);
     for (const std::string& o : r.overrides) h.add(o);
     h.add(std::to_string(r.width) + "x" + std::to_string(r.height) + " k" +
-          std::to_string(r.samplesPerAxis));
+          std::to_string(r.samplesPerAxis) + (r.exactShapes ? " exact" : ""));
     for (const std::string& file : sceneFiles(scene)) {
         std::string content;
         if (!readFile(file, content)) return makeError(file + ": cannot read");
@@ -219,7 +220,8 @@ Result<ReferenceResult> ReferenceCache::get(const ReferenceRequest& r) {
     // What the entry is, for a person looking at the cache (the key alone says nothing).
     std::ofstream out(note);
     out << "scene " << r.scenePath << "\nsize " << r.width << "x" << r.height << "\nk "
-        << r.samplesPerAxis << "\nrender_ms " << result.renderMs << "\n";
+        << r.samplesPerAxis << (r.exactShapes ? "\nexact shapes" : "") << "\nrender_ms "
+        << result.renderMs << "\n";
     for (const std::string& o : r.overrides) out << "set " << o << "\n";
     return result;
 }

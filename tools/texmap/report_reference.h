@@ -21,6 +21,9 @@ struct ReferenceRequest {
     std::vector<std::string> overrides;  // --set strings, applied in order
     int width = 0, height = 0;
     int samplesPerAxis = kTruthSamplesPerAxis;
+    // The built-in spheres and planes as the exact shapes they tessellate (reference::Options),
+    // the truth `texmap bench paths` holds both paths to.
+    bool exactShapes = false;
 };
 
 struct ReferenceResult {

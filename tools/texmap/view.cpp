@@ -42,6 +42,8 @@ double residentMiB() {
 
 // What the script does around frame `presented` (0-based, before it is drawn).
 void scriptBeforeFrame(const Args& a, Viewer& viewer, uint64_t presented, uint64_t waits) {
+    // The i-th key before frame i + 1: the first frame shows the scene as loaded.
+    if (presented >= 1 && presented <= a.keys.size()) viewer.pressKey(a.keys[presented - 1]);
     const bool last = a.framesGiven && presented + 1 == uint64_t(a.frames);
     if (last && !a.screenshot.empty()) viewer.screenshot(a.screenshot);
     const bool beforeWait = a.reloadEvery > 0 && (presented + 1) % uint64_t(a.reloadEvery) == 0;
@@ -98,6 +100,11 @@ int commandView(const Args& a) {
     if (a.bench) return commandViewBench(a);
     if (a.positional.size() > 1)
         return fail("view takes at most one scene file\n" + std::string(kViewerHelp), kExitUsage);
+    if (a.framesGiven && a.keys.size() >= size_t(a.frames))
+        return fail("--keys presses one key before each frame after the first: " +
+                        std::to_string(a.keys.size()) + " keys need --frames " +
+                        std::to_string(a.keys.size() + 1) + " or more",
+                    kExitUsage);
     const std::string scene = a.positional.empty()
                                   ? std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/globe.json"
                                   : a.positional[0];

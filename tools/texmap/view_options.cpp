@@ -1,5 +1,6 @@
 // The viewer's command-line options and its help text (texmap view --help; the same key list as
 // the H key and the README).
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 
@@ -39,6 +40,11 @@ mouse and keys:
   A                    anisotropic filtering 1x / 8x (capped at the device's limit; linear filters)
   L                    the lecture's written-out lookup / the hardware sampler  (image)
   S                    noise strategy: per-fragment / baked                     (noise family)
+  U                    bump mapping off / on (on again: the scene's own bump)   (bump)
+  G                    Gouraud / Phong, each material flipped (a bumped or reflecting one
+                       stays Phong)
+  E                    environment reflection off / on (reflectance 0, then the scene's own)
+  W                    wireframe on / off: the triangles' edges as lines (raster path)
   R                    reload the shaders and the scene now
   P                    screenshot: out/<scene>-view-<n>.png (what the window shows)
   O                    overlay on / off
@@ -52,12 +58,14 @@ options:
   --size WxH           window size (default 1280x720)
   --no-vsync           present without waiting for the vertical blank (IMMEDIATE, else MAILBOX)
   --no-overlay         no overlay (the screenshots that tests compare with headless renders)
+  --wireframe          start with the wireframe on (as texmap render --wireframe)
   --set KEY=VALUE, --shaders DIR, --cache DIR, --device D, --validate, --no-validate: as render
   --sync-validation    the validation layer's synchronization validation too
 script options (tests, benchmarks):
   --frames N           draw N frames, then close (without it the window stays until closed)
   --screenshot FILE    write the last frame to FILE (PNG)
   --resize WxH         resize the window to WxH after half of the frames
+  --keys KEYS          press the keys KEYS (letters) one by one, the i-th before frame i + 1
   --reload-every K     every K frames, print "waiting for a change" and wait (60 s at most) until
                        a watched file changes and its reload is applied or rejected, then go on
   --snapshots DIR      with --reload-every: DIR/wait-<i>.png is the frame before the i-th wait
@@ -91,6 +99,14 @@ Result<bool> parseViewerOption(const std::string& arg, int& i, int argc, char** 
         TEXMAP_TRY_ASSIGN(std::string v, value("--resize"));
         if (!parseSize(v, a.resizeWidth, a.resizeHeight))
             return makeError("--resize expects WxH with positive integers, got \"" + v + "\"");
+    } else if (arg == "--keys") {
+        TEXMAP_TRY_ASSIGN(a.keys, value("--keys"));
+        for (char& c : a.keys) {
+            if (!std::isalpha(static_cast<unsigned char>(c)))
+                return makeError("--keys expects letters (the viewer's keys), got \"" + a.keys +
+                                 "\"");
+            c = char(std::toupper(static_cast<unsigned char>(c)));
+        }
     } else if (arg == "--reload-every") {
         TEXMAP_TRY_ASSIGN(std::string v, value("--reload-every"));
         char* end = nullptr;

@@ -21,14 +21,34 @@ std::string overridePath(const MaterialDesc& m) {
     return "materials." + m.name;
 }
 
-bool isTexture(const MaterialDesc& m) {
-    return m.kind == "image" || m.kind == "volume";
+// One material as a toggle sees it: as the scene has it now (the overrides applied), and whether
+// the bump and environment toggles turned its bump or its reflection off.
+struct Toggled {
+    const MaterialDesc& m;
+    bool bumpOff = false;
+    bool reflectionOff = false;
+};
+
+bool isTexture(const Toggled& t) {
+    return t.m.kind == "image" || t.m.kind == "volume";
 }
-bool isImage(const MaterialDesc& m) {
-    return m.kind == "image";
+bool isImage(const Toggled& t) {
+    return t.m.kind == "image";
 }
-bool isNoise(const MaterialDesc& m) {
-    return m.options.count("strategy") > 0;
+bool isNoise(const Toggled& t) {
+    return t.m.options.count("strategy") > 0;
+}
+bool hasBump(const Toggled& t) {
+    return t.m.surface.bump.source != BumpSource::None;
+}
+bool reflects(const Toggled& t) {
+    return t.m.surface.reflectance > 0.0;
+}
+// Gouraud lights the vertices, where there is no bump and no reflection vector: a bumped or
+// reflecting material is Phong only (core/surface_options.h), so the shading toggle leaves it
+// alone while its bump or reflection is on.
+bool canBeGouraud(const Toggled& t) {
+    return !hasBump(t) && !reflects(t);
 }
 
 std::string option(const MaterialDesc& m, const std::string& key) {
@@ -36,27 +56,57 @@ std::string option(const MaterialDesc& m, const std::string& key) {
     return it == m.options.end() ? "" : it->second;
 }
 
+std::string bumpName(BumpSource source) {
+    switch (source) {
+        case BumpSource::Map:
+            return "map";
+        case BumpSource::Height:
+            return "height";
+        case BumpSource::Noise:
+            return "noise";
+        case BumpSource::None:
+            break;
+    }
+    return "none";
+}
+
+std::string shadingName(const MaterialDesc& m) {
+    return m.surface.shading == ShadingRate::PerVertex ? "gouraud" : "phong";
+}
+
 struct ToggleRule {
     char key;
     const char* name;
-    bool (*applies)(const MaterialDesc&);
-    std::string (*state)(const MaterialDesc&);
+    bool (*applies)(const Toggled&);
+    std::string (*state)(const Toggled&);
 };
 
 const ToggleRule kRules[] = {
-    {'F', "texture filter", isTexture, [](const MaterialDesc& m) { return option(m, "filter"); }},
-    {'M', "mipmaps", isImage, [](const MaterialDesc& m) { return option(m, "mipmaps"); }},
+    {'F', "texture filter", isTexture, [](const Toggled& t) { return option(t.m, "filter"); }},
+    {'M', "mipmaps", isImage, [](const Toggled& t) { return option(t.m, "mipmaps"); }},
     {'A', "anisotropy", isTexture,
-     [](const MaterialDesc& m) {
-         return std::to_string(int(m.scalars.count("anisotropy") ? m.scalar("anisotropy") : 1)) +
+     [](const Toggled& t) {
+         return std::to_string(
+                    int(t.m.scalars.count("anisotropy") ? t.m.scalar("anisotropy") : 1)) +
                 "x";
      }},
-    {'L', "lookup", isImage, [](const MaterialDesc& m) { return option(m, "lookup"); }},
-    {'S', "noise strategy", isNoise, [](const MaterialDesc& m) { return option(m, "strategy"); }},
+    {'L', "lookup", isImage, [](const Toggled& t) { return option(t.m, "lookup"); }},
+    {'S', "noise strategy", isNoise, [](const Toggled& t) { return option(t.m, "strategy"); }},
+    {'U', "bump", [](const Toggled& t) { return hasBump(t) || t.bumpOff; },
+     [](const Toggled& t) {
+         return t.bumpOff ? std::string("off") : bumpName(t.m.surface.bump.source);
+     }},
+    {'G', "Gouraud / Phong", canBeGouraud, [](const Toggled& t) { return shadingName(t.m); }},
+    {'E', "environment reflection", [](const Toggled& t) { return reflects(t) || t.reflectionOff; },
+     [](const Toggled& t) { return t.reflectionOff ? std::string("off") : std::string("on"); }},
 };
 
-// The next value of a toggle for one material, as overrides (path suffix -> value).
-std::map<std::string, std::string> nextValues(char key, const MaterialDesc& m) {
+// The next value of a toggle for one material, as overrides (path suffix -> value; none: remove
+// the override, which gives the scene's own value back).
+using NextValues = std::map<std::string, std::optional<std::string>>;
+
+NextValues nextValues(char key, const Toggled& t) {
+    const MaterialDesc& m = t.m;
     switch (key) {
         case 'F': {
             const std::string f = option(m, "filter");
@@ -72,7 +122,7 @@ std::map<std::string, std::string> nextValues(char key, const MaterialDesc& m) {
         case 'A': {
             const bool on = m.scalars.count("anisotropy") && m.scalar("anisotropy") > 1;
             if (on) return {{"anisotropy", "1"}};
-            std::map<std::string, std::string> v{{"anisotropy", std::to_string(kAnisotropyOn)}};
+            NextValues v{{"anisotropy", std::to_string(kAnisotropyOn)}};
             if (option(m, "filter") == "nearest") v["filter"] = "bilinear";
             return v;
         }
@@ -86,6 +136,22 @@ std::map<std::string, std::string> nextValues(char key, const MaterialDesc& m) {
                     {"filter", option(m, "filter") == "nearest" ? "nearest" : "bilinear"}};
         case 'S':
             return {{"strategy", option(m, "strategy") == "baked" ? "per-fragment" : "baked"}};
+        case 'U':
+            // Off: the whole bump object replaced by source none (which takes no other key).
+            // On: the scene's own bump, and its own shading, which a bump requires to be Phong
+            // (the G toggle may have made the unbumped material Gouraud meanwhile).
+            if (t.bumpOff) return {{"bump", std::nullopt}, {"shading", std::nullopt}};
+            return {{"bump", R"({"source": "none"})"}};
+        case 'E':
+            // Off: reflectance 0 (with no material reflecting, the scene builds no cube and the
+            // background is the lat-long image again). On: the scene's own reflectance, and its
+            // own shading (a reflection requires Phong).
+            if (t.reflectionOff) return {{"reflectance", std::nullopt}, {"shading", std::nullopt}};
+            return {{"reflectance", "0"}};
+        case 'G':
+            // Each material flipped, so that a scene with both (phong.json) swaps them, and a
+            // second press gives the scene's own frame back.
+            return {{"shading", m.surface.shading == ShadingRate::PerVertex ? "phong" : "gouraud"}};
     }
     return {};
 }
@@ -96,10 +162,11 @@ std::vector<ToggleInfo> SceneToggles::available(const Scene& scene) const {
     std::vector<ToggleInfo> out;
     for (const ToggleRule& rule : kRules) {
         std::string state;
-        for (size_t i = 0; i < scene.materials.size(); ++i) {
-            const MaterialDesc& m = scene.materials[i];
-            if (overridePath(m).empty() || !rule.applies(m)) continue;
-            const std::string s = rule.state(m);
+        for (const MaterialDesc& m : scene.materials) {
+            const std::string path = overridePath(m);
+            const Toggled t{m, bumpOff(path), reflectionOff(path)};
+            if (path.empty() || !rule.applies(t)) continue;
+            const std::string s = rule.state(t);
             if (state.find(s) == std::string::npos) state += (state.empty() ? "" : ", ") + s;
         }
         if (!state.empty()) out.push_back({rule.key, rule.name, state});
@@ -115,9 +182,14 @@ bool SceneToggles::press(char key, const Scene& scene) {
     bool any = false;
     for (const MaterialDesc& m : scene.materials) {
         const std::string path = overridePath(m);
-        if (path.empty() || !rule->applies(m)) continue;
-        for (const auto& [suffix, value] : nextValues(key, m))
-            overrides_[path + "." + suffix] = value;
+        const Toggled t{m, bumpOff(path), reflectionOff(path)};
+        if (path.empty() || !rule->applies(t)) continue;
+        for (const auto& [suffix, value] : nextValues(key, t)) {
+            if (value)
+                overrides_[path + "." + suffix] = *value;
+            else
+                overrides_.erase(path + "." + suffix);
+        }
         any = true;
     }
     return any;

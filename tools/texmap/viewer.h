@@ -45,6 +45,12 @@ class Viewer {
     void screenshot(const std::string& path);
     // Replaces the scene (scene switch, toggles, benchmarks); on an error the old one stays.
     Status loadScene(const std::string& path, bool resetCamera);
+    // Draws the surfaces as lines, or filled again (the W key): a renderer option, so a new
+    // renderer with it flipped, built for the scene it draws (viewer_reload.cpp). On an error
+    // (no fillModeNonSolid, the compute path) the old renderer stays and the error is reported.
+    Status toggleWireframe();
+    // As if `key` (a letter, upper case) was pressed in the window (the --keys script).
+    void pressKey(char key) { onKey(int(key), 0); }
 
     ViewWindow& window() { return *window_; }
     Context& context() { return *ctx_; }

@@ -94,6 +94,9 @@ void Viewer::handleKey(int key) {
         case GLFW_KEY_B:
             (void)switchScene(key == GLFW_KEY_N ? 1 : -1);  // an error is reported already
             return;
+        case GLFW_KEY_W:
+            (void)toggleWireframe();  // an error is reported already
+            return;
         default:
             break;
     }
@@ -103,7 +106,7 @@ void Viewer::handleKey(int key) {
     if (!loadScene(scenePath_, false)) toggles_ = before;  // the scene cannot take the value
 }
 
-// The general keys, then only the toggles this scene has, with their state.
+// The general keys, then only the toggles this scene has, with their state, and the wireframe's.
 void Viewer::printKeys() const {
     std::string text = kViewerHelp;
     const size_t from = text.find("mouse and keys:");
@@ -112,6 +115,8 @@ void Viewer::printKeys() const {
     std::printf("%s", text.substr(from, to - from).c_str());
     for (const ToggleInfo& t : toggles_.available(renderer_->scene()))
         std::printf("  %c                    %s (now %s)\n", t.key, t.name, t.state.c_str());
+    std::printf("  W                    wireframe (now %s)\n",
+                renderer_->options().wireframe ? "on" : "off");
     const size_t end = text.find("Saving a shader", rest);
     std::printf("%s", text.substr(rest, end - rest).c_str());
     std::fflush(stdout);

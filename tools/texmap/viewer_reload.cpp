@@ -2,9 +2,11 @@
 // again), scene switches and toggles; each is applied between frames on the render thread, and
 // an error leaves the last good pipelines or scene drawing.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
+#include "gpu/vk_check.h"
 #include "viewer.h"
 
 namespace texmap::cli {
@@ -137,6 +139,34 @@ Status Viewer::switchScene(int step) {
     return loaded;
 }
 
+Status Viewer::toggleWireframe() {
+    ++reloads_;
+    reloadNumber_ = reloads_;
+    const std::string number = "reload " + std::to_string(reloadNumber_);
+    RendererOptions options = renderer_->options();
+    options.wireframe = !options.wireframe;
+    const char* state = options.wireframe ? "on" : "off";
+    const auto start = Clock::now();
+    {
+        std::lock_guard<std::mutex> lock(reload_->compileMutex());  // the worker's compiler
+        TEXMAP_VK(vkDeviceWaitIdle(ctx_->device()));  // the old renderer goes at the swap
+        // Renderer::reload keeps features by the scene alone, so the option needs a new
+        // renderer.
+        auto next = Renderer::create(*ctx_, *compiler_, renderer_->scene(), options);
+        if (!next) {
+            report(number + " rejected: wireframe " + state + ": " + next.error().message, true);
+            return next.error();
+        }
+        renderer_ = std::move(next).value();
+    }
+    char took[64];
+    std::snprintf(took, sizeof took, " in %.1f ms", msSince(start));
+    report(number + " applied: wireframe " + state + " (polygon mode " +
+               (options.wireframe ? "LINE" : "FILL") + "); renderer rebuilt" + took,
+           false);
+    return publishTargets();
+}
+
 void Viewer::printBuilt() const {
     say("built: %s", join(renderer_->featureNames()).c_str());
     for (const LeftOutItem& l : renderer_->leftOut())
@@ -163,6 +193,8 @@ OverlayText Viewer::overlayText() const {
     for (const LeftOutItem& l : renderer_->leftOut()) t.leftOut.push_back(l.what);
     for (const ToggleInfo& toggle : toggles_.available(renderer_->scene()))
         t.toggles.push_back(std::string(1, toggle.key) + "  " + toggle.name + ": " + toggle.state);
+    t.toggles.push_back(std::string("W  wireframe: ") +
+                        (renderer_->options().wireframe ? "on" : "off"));
     t.message = message_;
     t.messageIsError = messageIsError_;
     return t;

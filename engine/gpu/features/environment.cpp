@@ -1,5 +1,7 @@
 #include "environment.h"
 
+#include <map>
+
 #include "../../../shaders/shared/gpu_types.h"
 #include "../pipelines.h"
 #include "../resources.h"
@@ -43,9 +45,17 @@ Status EnvironmentFeature::buildPipelines(FeatureContext& fc, const SetDesc& fra
     TEXMAP_TRY_ASSIGN(
         std::vector<uint32_t> vertex,
         fc.compile({"background.vert.glsl", ShaderStage::Vertex, {}, {}}, "background.vert.glsl"));
-    TEXMAP_TRY_ASSIGN(std::vector<uint32_t> fragment,
-                      fc.compile({"background.frag.glsl", ShaderStage::Fragment, {}, {}},
-                                 "background.frag.glsl"));
+    // A scene that reflects has the environment cube (environment_cube.h): the skybox draws the
+    // background from it; otherwise the lat-long image is looked up along each ray.
+    // (From the panorama only: a cube of the surroundings holds the scene's own objects.)
+    const bool skybox =
+        sceneReflects(fc.scene) && fc.scene.environment.cube.source == CubeSource::Panorama;
+    std::map<std::string, std::string> defines;
+    if (skybox) defines["TEXMAP_SKYBOX"] = "1";
+    TEXMAP_TRY_ASSIGN(
+        std::vector<uint32_t> fragment,
+        fc.compile({"background.frag.glsl", ShaderStage::Fragment, defines, {}},
+                   skybox ? "background.frag.glsl (skybox)" : "background.frag.glsl"));
     GraphicsPipelineDesc desc;
     desc.label = "background";
     desc.stages = {{VK_SHADER_STAGE_VERTEX_BIT, &vertex, {}},
@@ -55,7 +65,8 @@ Status EnvironmentFeature::buildPipelines(FeatureContext& fc, const SetDesc& fra
     desc.depthFormat = fc.options.depthFormat;
     desc.depthTest = false;  // drawn first; the surfaces cover it
     TEXMAP_TRY_ASSIGN(background, createGraphicsPipeline(fc.ctx, desc));
-    fc.ctx.objects().describe(background.serial(), "latitude-longitude environment image");
+    fc.ctx.objects().describe(background.serial(), skybox ? "skybox from the environment cube"
+                                                          : "latitude-longitude environment image");
     return Ok{};
 }
 
@@ -107,9 +118,12 @@ std::string environmentNotNeeded(const Scene&, const SceneFeatures& f) {
 
 }  // namespace
 
-// The image only: the colour and intensity are frame uniforms, written every frame.
+// The image, and whether the background is the skybox: the colour and intensity are frame
+// uniforms, written every frame.
 std::string environmentKey(const Scene& scene, const SceneNeeds&) {
-    return fileStamp(scene.environment.image);
+    const bool skybox =
+        sceneReflects(scene) && scene.environment.cube.source == CubeSource::Panorama;
+    return joinKey({fileStamp(scene.environment.image), skybox ? "skybox" : ""});
 }
 
 const FeatureInfo kEnvironmentFeature = {

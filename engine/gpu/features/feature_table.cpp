@@ -2,6 +2,7 @@
 
 #include "compute_output.h"
 #include "environment.h"
+#include "environment_cube.h"
 #include "material_textures.h"
 #include "meshes.h"
 #include "noise_bake.h"
@@ -32,14 +33,21 @@ const FeatureInfo kComputeOutputOnRasterPath = {kComputeOutputFeature.name,
 
 // Each may use the products of those before it (the surfaces read the meshes, the textures and
 // the baked fields; the shade passes read the ray cast's queues).
-const FeatureInfo* const kRaster[] = {
-    &kMeshesFeature,       &kNoiseTablesFeature,         &kMaterialTexturesFeature,
-    &kNoiseBakeFeature,    &kEnvironmentFeature,         &kSurfacesFeature,
-    &kRayCastOnRasterPath, &kWavefrontShadeOnRasterPath, &kComputeOutputOnRasterPath};
-const FeatureInfo* const kCompute[] = {
-    &kMeshesOnComputePath, &kNoiseTablesFeature,    &kMaterialTexturesFeature,
-    &kNoiseBakeFeature,    &kEnvironmentFeature,    &kSurfacesFeature,
-    &kRayCastFeature,      &kWavefrontShadeFeature, &kComputeOutputFeature};
+const FeatureInfo* const kRaster[] = {&kMeshesFeature,
+                                      &kNoiseTablesFeature,
+                                      &kMaterialTexturesFeature,
+                                      &kNoiseBakeFeature,
+                                      &kEnvironmentFeature,
+                                      &kEnvironmentCubeFeature,
+                                      &kSurfacesFeature,
+                                      &kRayCastOnRasterPath,
+                                      &kWavefrontShadeOnRasterPath,
+                                      &kComputeOutputOnRasterPath};
+const FeatureInfo* const kCompute[] = {&kMeshesOnComputePath,     &kNoiseTablesFeature,
+                                       &kMaterialTexturesFeature, &kNoiseBakeFeature,
+                                       &kEnvironmentFeature,      &kEnvironmentCubeFeature,
+                                       &kSurfacesFeature,         &kRayCastFeature,
+                                       &kWavefrontShadeFeature,   &kComputeOutputFeature};
 
 }  // namespace
 

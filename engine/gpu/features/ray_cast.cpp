@@ -36,24 +36,10 @@ std::vector<uint32_t> shadeQueueOfMaterial(const Scene& scene, const SceneNeeds&
     return queues;
 }
 
-std::string computePathRefusal(const Scene& scene, const RendererOptions& options) {
+std::string computePathRefusal(const Scene&, const RendererOptions& options) {
     if (hasDefect(options.defects, "seam-raw-derivative"))
         return "the seam-raw-derivative defect takes fragment derivatives (dFdx), which a compute "
                "shader does not have";
-    for (const SceneObject& o : scene.objects) {
-        const MaterialDesc& m = scene.materials[o.material];
-        // Gouraud lights a triangle's vertices; an exact sphere or plane has none, and the hit
-        // records carry no per-vertex lighting (refused rather than approximated).
-        if (m.surface.shading == ShadingRate::PerVertex)
-            return "material \"" + m.name +
-                   "\" has \"shading\": \"gouraud\" (per-vertex lighting); "
-                   "the compute path shades per hit (\"phong\")";
-        // The hit records carry no tangent frame yet (the bump's T and B).
-        if (m.surface.bump.source != BumpSource::None)
-            return "material \"" + m.name +
-                   "\" has a bump; the compute path has no tangent frames "
-                   "in its hit records yet";
-    }
     return "";
 }
 

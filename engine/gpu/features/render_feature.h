@@ -39,6 +39,10 @@ struct RendererOptions {
     // (vkCmdDraw), the same vertex data in the same order as the indexed draw (`texmap render
     // --soup`; the meshes feature builds the buffers).
     bool soup = false;
+    // Draw the surfaces as lines (VK_POLYGON_MODE_LINE, the device's fillModeNonSolid): their
+    // triangles' edges, shaded as the filled surface would be there (`texmap render
+    // --wireframe`, the viewer's W key). Raster path only.
+    bool wireframe = false;
 };
 
 // A descriptor one feature provides for a material's own set (set 1): a texture, or a baked field.

@@ -121,17 +121,18 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
     desc.layout = g.layout.pipelineLayout();
     desc.colorFormat = fc.options.colorFormat;
     desc.depthFormat = fc.options.depthFormat;
+    desc.polygonMode = fc.options.wireframe ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
     desc.vertices = {sizeof(gpu::Vertex),
                      {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)},
                       {VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, normal)},
                       {VK_FORMAT_R32G32_SFLOAT, offsetof(gpu::Vertex, uv)},
                       {VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, tangent)}}};
     TEXMAP_TRY_ASSIGN(g.pipeline, createGraphicsPipeline(fc.ctx, desc));
-    fc.ctx.objects().describe(g.pipeline.serial(),
-                              "variant " + kind->variantName(g.variant) + ", " +
-                                  shadingVariantName(g.shading) +
-                                  " (specialization constants 0 = " + std::to_string(g.variant) +
-                                  ", 1 = " + std::to_string(g.shading) + ")");
+    fc.ctx.objects().describe(
+        g.pipeline.serial(), "variant " + kind->variantName(g.variant) + ", " +
+                                 shadingVariantName(g.shading) + " (specialization constants 0 = " +
+                                 std::to_string(g.variant) + ", 1 = " + std::to_string(g.shading) +
+                                 ")" + (fc.options.wireframe ? ", wireframe" : ""));
     return Ok{};
 }
 
@@ -204,6 +205,10 @@ void groupMaterials(const FeatureContext& fc, SurfacesFeature& f) {
 }
 
 Result<std::unique_ptr<RenderFeature>> createSurfaces(FeatureContext& fc) {
+    // The compute path casts rays and has no triangles to outline.
+    if (fc.options.wireframe && fc.options.path != RenderPath::Raster)
+        return makeError("wireframe draws the rasterized surfaces' edges: not with --path " +
+                         std::string(renderPathName(fc.options.path)));
     auto feature = std::make_unique<SurfacesFeature>();
     feature->scene = &fc.scene;
     feature->meshes = fc.meshes;

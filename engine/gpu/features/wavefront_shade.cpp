@@ -40,6 +40,7 @@ class WavefrontShadeFeature final : public RenderFeature {
     std::vector<ShadePass> shaded;
     std::vector<MaterialBinding> bindings;
     bool environmentImage = false;
+    bool skybox = false;  // the background from the environment cube
     PassLayout missLayout;
     UniquePipeline miss;
 
@@ -109,13 +110,18 @@ Status WavefrontShadeFeature::buildGroupPipeline(FeatureContext& fc, ShadeGroup&
 Status WavefrontShadeFeature::buildMissPipeline(FeatureContext& fc) {
     std::map<std::string, std::string> defines;
     if (environmentImage) defines["TEXMAP_ENVIRONMENT_IMAGE"] = "1";
-    TEXMAP_TRY_ASSIGN(std::vector<uint32_t> spirv,
-                      fc.compile({"wavefront_miss.comp.glsl", ShaderStage::Compute, defines, {}},
-                                 std::string("wavefront_miss.comp.glsl") +
-                                     (environmentImage ? " + TEXMAP_ENVIRONMENT_IMAGE" : "")));
+    // The raster path's skybox rule (features/environment.cpp): a scene that reflects a cube made
+    // from the panorama draws its background from that cube.
+    if (skybox) defines["TEXMAP_SKYBOX"] = "1";
+    std::string label = "wavefront_miss.comp.glsl";
+    for (const auto& [name, value] : defines) label += " + " + name;
+    TEXMAP_TRY_ASSIGN(
+        std::vector<uint32_t> spirv,
+        fc.compile({"wavefront_miss.comp.glsl", ShaderStage::Compute, defines, {}}, label));
     TEXMAP_TRY_ASSIGN(
         miss, createComputePipeline(fc.ctx, spirv, missLayout.pipelineLayout(), {}, "miss"));
-    fc.ctx.objects().describe(miss.serial(), environmentImage
+    fc.ctx.objects().describe(miss.serial(), skybox ? "skybox from the environment cube"
+                                             : environmentImage
                                                  ? "latitude-longitude environment image"
                                                  : "background colour");
     return Ok{};
@@ -163,10 +169,11 @@ void WavefrontShadeFeature::recordCompute(const ComputeContext& c) {
 }
 
 std::vector<std::string> WavefrontShadeFeature::passes() const {
-    std::vector<std::string> out = {
-        std::string("miss (wavefront_miss.comp.glsl): queue 0, ") +
-        (environmentImage ? "the latitude-longitude environment" : "the background colour") +
-        ", per band, indirect"};
+    std::vector<std::string> out = {std::string("miss (wavefront_miss.comp.glsl): queue 0, ") +
+                                    (skybox             ? "the skybox from the environment cube"
+                                     : environmentImage ? "the latitude-longitude environment"
+                                                        : "the background colour") +
+                                    ", per band, indirect"};
     for (const ShadePass& m : shaded) {
         const ShadeGroup& g = groups[m.group];
         std::string names;
@@ -218,6 +225,7 @@ Result<std::unique_ptr<RenderFeature>> createWavefrontShade(FeatureContext& fc) 
     if (!f->wavefront) return makeError("wavefront shade: the ray-cast feature was not built");
     f->bindings = fc.materialBindings;
     f->environmentImage = fc.features.environmentImage;
+    f->skybox = sceneReflects(fc.scene) && fc.scene.environment.cube.source == CubeSource::Panorama;
     groupMaterials(fc, *f);
     return std::unique_ptr<RenderFeature>(std::move(f));
 }
