@@ -105,10 +105,8 @@ Status run(Gpu& gpu) {
 
 int commandBenchEnvmap(const Args& args) {
     Args a = args;
-    if (a.validate == -1) a.validate = 0;  // the layer's overhead is not part of the figure
-    auto gpu = openGpu(a);
+    auto gpu = openBenchmarkGpu(a);
     if (!gpu) return fail(gpu.error().message);
-    printDevice(*gpu->context);  // the device, the driver and LP_NUM_THREADS
     if (Status s = run(*gpu); !s) return fail("bench envmap: " + s.error().message);
     return checkValidation(*gpu->context);
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -145,12 +144,8 @@ Status run(Gpu& gpu, const Args& a) {
 
 int commandBenchMeshes(const Args& args) {
     Args a = args;
-    if (a.validate == -1) a.validate = 0;  // the layer's overhead is not part of the figure
-    auto gpu = openGpu(a);
+    auto gpu = openBenchmarkGpu(a);
     if (!gpu) return fail(gpu.error().message);
-    printDevice(*gpu->context);
-    const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("LP_NUM_THREADS=%s\n", threads ? threads : "(unset: lavapipe uses all cores)");
     if (Status s = run(*gpu, a); !s) return fail("bench meshes: " + s.error().message);
     return checkValidation(*gpu->context);
 }

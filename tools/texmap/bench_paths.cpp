@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -229,12 +228,8 @@ Status writeCsv(const std::string& file, const std::vector<Point>& points) {
 
 int commandBenchPaths(const Args& args) {
     Args a = args;
-    if (a.validate == -1) a.validate = 0;  // the layer's overhead is not part of the figure
-    auto gpu = openGpu(a);
+    auto gpu = openBenchmarkGpu(a);
     if (!gpu) return fail(gpu.error().message);
-    printDevice(*gpu->context);
-    const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("LP_NUM_THREADS=%s\n", threads ? threads : "(unset: lavapipe uses all cores)");
     report::ReferenceCache cache(report::defaultReferenceCacheDir());
     std::vector<Point> points;
     Status s = sceneTable(*gpu, cache, a, points);

@@ -177,6 +177,15 @@ void printDevice(const Context& ctx) {
                 threads ? ", LP_NUM_THREADS=" : "", threads ? threads : "");
 }
 
+Result<Gpu> openBenchmarkGpu(Args& a) {
+    if (a.validate == -1) a.validate = 0;
+    TEXMAP_TRY_ASSIGN(Gpu gpu, openGpu(a));
+    printDevice(*gpu.context);
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("LP_NUM_THREADS=%s\n", threads ? threads : "(unset: lavapipe uses all cores)");
+    return gpu;
+}
+
 int checkValidation(const Context& ctx) {
     if (ctx.validationMessages() == 0) return 0;
     std::fprintf(stderr, "texmap: the validation layer reported %llu message(s)\n",

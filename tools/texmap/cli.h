@@ -72,6 +72,10 @@ struct Gpu {
 };
 Result<Gpu> openGpu(const Args& a);
 void printDevice(const Context& ctx);
+// A benchmark's device: validation off unless --validate (the layer's overhead is not part of the
+// figures; `a.validate` is updated), then the device and driver line and LP_NUM_THREADS, printed
+// whether it is set or not (the benchmarks' figures depend on it).
+Result<Gpu> openBenchmarkGpu(Args& a);
 // kExitValidation (after printing the count) when the layer reported anything, else 0.
 int checkValidation(const Context& ctx);
 RendererOptions rendererOptions(const Args& a);
