@@ -137,9 +137,9 @@ std::string writeHostilePanorama() {
     // One file per test: ctest runs the tests that write it as parallel processes.
     const std::string dir = test::testOutputDir("envmap");
     std::filesystem::create_directories(dir);
-    const std::string path =
-        dir + "/hostile_panorama_" +
-        ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".exr";
+    const std::string path = dir + "/hostile_panorama_" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                             ".exr";
     auto out = OIIO::ImageOutput::create(path);
     EXPECT_TRUE(out);
     OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
