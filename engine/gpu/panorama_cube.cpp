@@ -139,13 +139,7 @@ Result<std::unique_ptr<PanoramaSource>> uploadPanorama(Context& ctx, const Textu
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     TEXMAP_TRY_ASSIGN(p->image, createImage(ctx, desc));
     TEXMAP_TRY(uploadImage(ctx, p->image, texels.texels.data(), texels.texels.size()));
-    SamplerDesc sampler;
-    sampler.label = "panorama";
-    sampler.wrapU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    sampler.wrapV = sampler.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler.maxLod = 0.0f;
-    sampler.format = desc.format;
-    TEXMAP_TRY_ASSIGN(p->sampler, createSampler(ctx, sampler));
+    TEXMAP_TRY_ASSIGN(p->sampler, createSampler(ctx, latLongSamplerDesc("panorama", desc.format)));
     p->setDesc = {{{gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kCompute}},
                   1};
     TEXMAP_TRY_ASSIGN(p->layout, PassLayout::create(ctx, {"panorama", {p->setDesc}, 0, 0}));

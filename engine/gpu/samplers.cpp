@@ -48,6 +48,16 @@ VkSamplerAddressMode vulkanAddressMode(TextureWrap wrap) {
     return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }
 
+SamplerDesc latLongSamplerDesc(const std::string& label, VkFormat format) {
+    SamplerDesc d;
+    d.label = label;
+    d.wrapU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    d.wrapV = d.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    d.maxLod = 0.0f;
+    d.format = format;
+    return d;
+}
+
 SamplerDesc samplerDescFor(const SamplerSpec& spec, const std::string& label, VkFormat format) {
     SamplerDesc d;
     d.label = label;

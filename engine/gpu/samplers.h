@@ -27,6 +27,9 @@ struct SamplerDesc {
 
 // The Vulkan sampler a material's SamplerSpec asks for.
 SamplerDesc samplerDescFor(const SamplerSpec& spec, const std::string& label, VkFormat format);
+// A latitude-longitude panorama's sampler: linear at level 0 only (so the u seam cannot pick a
+// coarse mip), u repeating (longitude wraps), v and w clamped (the poles do not).
+SamplerDesc latLongSamplerDesc(const std::string& label, VkFormat format);
 VkSamplerAddressMode vulkanAddressMode(TextureWrap wrap);
 
 Result<UniqueSampler> createSampler(Context& ctx, const SamplerDesc& desc);

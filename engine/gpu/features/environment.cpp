@@ -92,14 +92,8 @@ Result<std::unique_ptr<RenderFeature>> createEnvironment(FeatureContext& fc) {
     desc.height = uint32_t(texels.height);
     desc.mipLevels = 1;  // one level, so the u seam cannot pick a coarse mip
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    // Linear, one level; u repeats (longitude wraps), v clamps (the poles do not).
-    SamplerDesc sampler;
-    sampler.label = "environment";
-    sampler.wrapU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    sampler.wrapV = sampler.wrapW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler.maxLod = 0.0f;
-    sampler.format = desc.format;
-    TEXMAP_TRY_ASSIGN(feature->sampler, createSampler(fc.ctx, sampler));
+    TEXMAP_TRY_ASSIGN(feature->sampler,
+                      createSampler(fc.ctx, latLongSamplerDesc("environment", desc.format)));
     TEXMAP_TRY_ASSIGN(feature->image, createImage(fc.ctx, desc));
     TEXMAP_TRY(uploadImage(fc.ctx, feature->image, texels.texels.data(), texels.texels.size()));
     if (texels.sanitizedTexels)
