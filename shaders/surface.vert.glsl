@@ -1,10 +1,9 @@
 #version 460
-// Surface pass, vertex stage: object-space position for solid textures, view-space normal and
-// position for lighting (camera-relative: see FrameUniforms).
+// Surface pass, vertex stage (common/surface_vertex.glsl has the outputs).
 #include "common/bindings.glsl"
-#include "common/lighting.glsl"
+#include "common/surface_vertex.glsl"
 
-// The options every kind has (core/surface_options.h); Gouraud lights the vertices here.
+// The options every kind has (core/surface_options.h); Gouraud lights the vertices.
 layout(constant_id = 1) const uint SHADING_VARIANT = 0u;
 
 layout(location = kAttributePosition) in vec3 inPosition;
@@ -12,42 +11,4 @@ layout(location = kAttributeNormal) in vec3 inNormal;
 layout(location = kAttributeUv) in vec2 inUv;
 layout(location = kAttributeTangent) in vec4 inTangent;
 
-layout(location = 0) out vec3 outObjectPosition;
-layout(location = 1) out vec3 outViewNormal;
-#ifdef TEXMAP_DEFECT_UV_AFFINE
-layout(location = 2) noperspective out vec2 outUv;  // sabotage (core/defects.h)
-#else
-layout(location = 2) out vec2 outUv;  // perspective-correct (the default interpolation)
-#endif
-layout(location = 3) out vec3 outViewPosition;
-layout(location = 4) out vec4 outViewTangent;
-layout(location = 5) out vec3 outDiffuse;   // Gouraud: the vertex's diffuse irradiance D
-layout(location = 6) out vec3 outSpecular;  // Gouraud: the vertex's specular radiance S
-
-void main() {
-    vec4 view = object.modelView * vec4(inPosition, 1.0);
-    mat3 normalMatrix = mat3(object.normalColumns[0].xyz, object.normalColumns[1].xyz,
-                             object.normalColumns[2].xyz);
-    outObjectPosition = inPosition;
-    // Not normalised here: interpolated, then normalised once per fragment (as the reference).
-    outViewNormal = normalMatrix * inNormal;
-    outUv = inUv;
-    outViewPosition = view.xyz;
-    // The tangent is a direction in the surface: it moves with modelView's linear part; a
-    // mirroring transform (negative determinant) flips the frame's handedness.
-    mat3 linear = mat3(object.modelView);
-    outViewTangent = vec4(linear * inTangent.xyz,
-                          determinant(linear) < 0.0 ? -inTangent.w : inTangent.w);
-    outDiffuse = vec3(0.0);
-    outSpecular = vec3(0.0);
-    if ((SHADING_VARIANT & kShadingGouraud) != 0u) {
-        // Gouraud: D and S at the vertex from its own normal and position, interpolated by the
-        // rasterizer (perspective-correct, i.e. barycentric on the triangle, as the reference).
-        LightingTerms t = lightingTerms(normalize(outViewNormal), view.xyz, normalize(-view.xyz),
-                                        materials[object.indices.x].surfaceSpecular,
-                                        (SHADING_VARIANT & kShadingBlinnPhong) != 0u);
-        outDiffuse = t.diffuse;
-        outSpecular = t.specular;
-    }
-    gl_Position = frame.projection * view;
-}
+void main() { emitSurfaceVertex(inPosition, inNormal, inUv, inTangent, SHADING_VARIANT); }

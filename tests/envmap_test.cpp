@@ -23,16 +23,8 @@
 namespace texmap {
 namespace {
 
-std::string scenePath(const std::string& file) {
-    return std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/" + file;
-}
-
-size_t countNan(const std::vector<glm::vec4>& pixels) {
-    size_t n = 0;
-    for (const glm::vec4& p : pixels)
-        n += std::isnan(p.r) || std::isnan(p.g) || std::isnan(p.b) || std::isnan(p.a) ? 1 : 0;
-    return n;
-}
+using test::countNan;
+using test::scenePath;
 
 // Face f coloured (10 f, 0, 0); the GPU's cube and the reference's.
 std::vector<glm::vec4> faceColours(uint32_t size) {

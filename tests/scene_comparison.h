@@ -3,6 +3,7 @@
 // sabotage tests share.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,19 @@
 #include "reference/reference.h"
 
 namespace texmap::test {
+
+// An example scene's path, assets/scenes/<file>.
+inline std::string scenePath(const std::string& file) {
+    return std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/" + file;
+}
+
+// Pixels with a NaN in any channel.
+inline size_t countNan(const std::vector<glm::vec4>& pixels) {
+    size_t n = 0;
+    for (const glm::vec4& p : pixels)
+        n += std::isnan(p.r) || std::isnan(p.g) || std::isnan(p.b) || std::isnan(p.a) ? 1 : 0;
+    return n;
+}
 
 struct SceneComparison {
     Frame actual, expected, diff;

@@ -50,6 +50,9 @@ const std::vector<DefectInfo>& allDefects() {
         {"noise-offset-not-rebased", "",
          "the noise offset goes to the GPU as given, not reduced mod 256 (float32 loses the "
          "fraction at large offsets)"},
+        {"displace-face-normal", "TEXMAP_DEFECT_DISPLACE_FACE_NORMAL",
+         "displacement moves each triangle's copy of a shared vertex along that triangle's face "
+         "normal instead of the shared vertex normal (neighbours pull apart: cracks)"},
         {"reflect-geometric-normal", "TEXMAP_DEFECT_REFLECT_GEOMETRIC_NORMAL",
          "environment mapping reflects about the triangle's geometric normal instead of the "
          "(bumped, interpolated) shading normal"},

@@ -1,13 +1,15 @@
 #include "surface_options.h"
 
+#include "displacement.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 namespace texmap {
 
-const char* const kSurfaceOptionKeys[7] = {"lighting", "specular",    "shininess", "shading",
-                                           "bump",     "reflectance", "roughness"};
+const char* const kSurfaceOptionKeys[8] = {"lighting", "specular",    "shininess", "shading",
+                                           "bump",     "reflectance", "roughness", "displacement"};
 
 namespace {
 
@@ -67,6 +69,22 @@ Result<BumpOptions> parseBump(const JsonReader& r) {
     return b;
 }
 
+Result<DisplacementOptions> parseDisplacement(const JsonReader& r) {
+    TEXMAP_TRY(r.requireObject());
+    TEXMAP_TRY(r.allowOnlyKeys({"amount", "level", "method"}));
+    DisplacementOptions d;
+    d.enabled = true;
+    TEXMAP_TRY_ASSIGN(d.amount, r.number("amount", d.amount));
+    if (!(std::abs(d.amount) <= 1e3)) return r.errorAt("amount", "must be within [-1e3, 1e3]");
+    // Any number: displacementLevel() clamps it as the spec's equal spacing does (a level of 0
+    // or above 64 is drawn at 1 or 64, never as a hole).
+    TEXMAP_TRY_ASSIGN(d.level, r.number("level", d.level));
+    TEXMAP_TRY_ASSIGN(std::string method,
+                      r.choice("method", {"tessellation", "compute"}, "tessellation"));
+    d.method = method == "compute" ? DisplacementMethod::Compute : DisplacementMethod::Tessellation;
+    return d;
+}
+
 }  // namespace
 
 Result<SurfaceOptions> parseSurfaceOptions(const JsonReader& r) {
@@ -107,6 +125,13 @@ Result<SurfaceOptions> parseSurfaceOptions(const JsonReader& r) {
         return r.errorAt("reflectance",
                          "needs \"shading\": \"phong\" (the reflection is looked up per "
                          "fragment)");
+    if (r.has("displacement")) {
+        TEXMAP_TRY_ASSIGN(o.displacement, parseDisplacement(r.child("displacement")));
+        if (o.bump.source != BumpSource::Height && o.bump.source != BumpSource::Noise)
+            return r.errorAt("displacement",
+                             "needs a \"bump\" with \"source\": \"height\" or \"noise\" (it "
+                             "moves the surface by that height field)");
+    }
     return o;
 }
 
@@ -126,6 +151,8 @@ uint32_t shadingVariant(const SurfaceOptions& o) {
                           : o.bump.source == BumpSource::Noise  ? gpu::kBumpNoise
                                                                 : gpu::kBumpNone;
     if (o.reflectance > 0.0) v |= gpu::kShadingReflect;
+    if (o.displacement.enabled && o.displacement.method == DisplacementMethod::Tessellation)
+        v |= gpu::kShadingTessellated;
     return v | (bump << gpu::kShadingBumpShift);
 }
 
@@ -134,7 +161,8 @@ std::string shadingVariantName(uint32_t variant) {
     return std::string(variant & gpu::kShadingBlinnPhong ? "blinn-phong" : "lambert") + ", " +
            (variant & gpu::kShadingGouraud ? "gouraud" : "phong") + ", " +
            bumps[(variant >> gpu::kShadingBumpShift) & gpu::kShadingBumpMask] +
-           (variant & gpu::kShadingReflect ? ", reflects" : "");
+           (variant & gpu::kShadingReflect ? ", reflects" : "") +
+           (variant & gpu::kShadingTessellated ? ", tessellated" : "");
 }
 
 std::map<std::string, std::string> shadingDefines(uint32_t variant) {
@@ -156,8 +184,10 @@ std::string surfaceOptionsKey(const SurfaceOptions& o) {
                   int(o.lighting), o.specular.x, o.specular.y, o.specular.z, o.shininess,
                   int(o.shading), int(b.source), b.strength, int(b.rawVectors), b.uvScale.x,
                   b.uvScale.y, b.scale, b.offset.x, b.offset.y, b.offset.z);
-    char reflect[64];
-    std::snprintf(reflect, sizeof reflect, "|%.17g|%.17g", o.reflectance, o.roughness);
+    char reflect[160];
+    const DisplacementOptions& d = o.displacement;
+    std::snprintf(reflect, sizeof reflect, "|%.17g|%.17g|%d,%.17g,%.17g,%d", o.reflectance,
+                  o.roughness, int(d.enabled), d.amount, d.level, int(d.method));
     return text + b.file + reflect;
 }
 
@@ -177,6 +207,10 @@ void packSurfaceOptions(const SurfaceOptions& o, gpu::MaterialParams& p) {
         p.surfaceBumpOffset = gpu::vec4(0.0f);
     }
     p.surfaceReflect = gpu::vec4(float(o.reflectance), float(o.roughness), 0.0f, 0.0f);
+    const DisplacementOptions& d = o.displacement;
+    p.surfaceDisplace =
+        d.enabled ? gpu::vec4(float(d.amount), float(displacementLevel(d.level)), 0.0f, 0.0f)
+                  : gpu::vec4(0.0f);
 }
 
 }  // namespace texmap

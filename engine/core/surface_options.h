@@ -13,6 +13,26 @@
 //                        noise n(q) at q = scale p + offset as the height
 //   "reflectance": k in [0, 1] (default 0): the share of the environment mirrored in the surface
 //   "roughness":   r in [0, 1] (default 0): the environment cube's mip level r (levels - 1)
+//   "displacement": {"amount": a (object-space units, default 0.1), "level": L (default 16),
+//                "method": "tessellation" (default) | "compute"}: needs a bump of source
+//                "height" or "noise", whose height field it moves the surface by
+//
+// Displacement mapping (the GPU's shaders/common/displacement.glsl and the reference's
+// engine/reference/displacement.h are each written from this): every triangle of the mesh is
+// refined at level displacementLevel(L) (core/displacement.h: the Vulkan spec's triangle
+// tessellation with equal spacing, all levels L; NaN, 0 and levels above 64 clamped). A refined
+// vertex at barycentric weights b of the corners (p_i, n_i, uv_i, t_i) has
+//   p = sum b_i p_i, uv = sum b_i uv_i, t = sum b_i t_i, n = normalize(sum b_i n_i)
+//   (|sum b_i n_i|^2 < 1e-12: no direction, so the vertex does not move, n = 0)
+//   h = the bump's height: "height": the red channel at st = uvScale uv (the lecture's bilinear
+//       lookup at level 0, as the bump reads it); "noise": n(scale p + offset)
+//   P = p + a h n
+// and the refined triangles are shaded as any mesh's, their normal n bumped by the material's
+// bump (the same height field: displacement moves the silhouette, the bump the shading). A vertex
+// shared by triangles (one index, or an edge's point, which both triangles take from the edge's
+// lower-index end) has one position: no cracks. "tessellation" refines in the tessellation
+// stages (a pipeline variant); "compute" refines once, before the first frame, into a vertex and
+// index buffer (shaders/displace_refine.comp.glsl), which the surface pass draws as a mesh.
 //
 // Environment mapping (reflectance k > 0; the GPU's shaders/common/reflection.glsl and the
 // reference's engine/reference/environment_cube.h are each written from this), in one space, n
@@ -99,6 +119,15 @@ struct BumpOptions {
     glm::dvec3 offset{0.0};   // noise
 };
 
+enum class DisplacementMethod { Tessellation, Compute };
+
+struct DisplacementOptions {
+    bool enabled = false;
+    double amount = 0.1;  // a, object-space units per unit of height
+    double level = 16.0;  // as requested; displacementLevel() gives the one used
+    DisplacementMethod method = DisplacementMethod::Tessellation;
+};
+
 struct SurfaceOptions {
     LightingModel lighting = LightingModel::Lambert;
     glm::dvec3 specular{0.04};  // ks, linear RGB (blinn-phong)
@@ -107,10 +136,11 @@ struct SurfaceOptions {
     BumpOptions bump;
     double reflectance = 0.0;  // k in [0, 1]: colour = (1 - k) lit + k environment
     double roughness = 0.0;    // [0, 1]: the environment cube's LOD roughness * (levels - 1)
+    DisplacementOptions displacement;
 };
 
 // The keys parseSurfaceOptions reads; withoutSurfaceKeys removes them for the kind's parse.
-extern const char* const kSurfaceOptionKeys[7];
+extern const char* const kSurfaceOptionKeys[8];
 
 // Reads the surface options of a material object (any other key is left for the kind).
 Result<SurfaceOptions> parseSurfaceOptions(const JsonReader& material);
@@ -129,7 +159,7 @@ std::map<std::string, std::string> shadingDefines(uint32_t variant);
 std::string surfaceOptionsKey(const SurfaceOptions& options);
 
 // Writes the surface slots of MaterialParams (surfaceSpecular, surfaceBump, surfaceBumpOffset,
-// surfaceReflect).
+// surfaceReflect, surfaceDisplace).
 // The noise offset is reduced mod 256 in double (the noise's period), as the noise materials do.
 void packSurfaceOptions(const SurfaceOptions& options, gpu::MaterialParams& params);
 

@@ -6,7 +6,8 @@ namespace texmap {
 // mat4): any padding the compiler added would shift every later member on the GPU.
 static_assert(sizeof(gpu::Light) == 32);
 static_assert(sizeof(gpu::FrameUniforms) == 64 + 8 * 16 + gpu::kMaxLights * sizeof(gpu::Light));
-static_assert(sizeof(gpu::MaterialParams) == 14 * 16);
+static_assert(sizeof(gpu::MaterialParams) == 15 * 16);
+static_assert(sizeof(gpu::DisplaceSource) == 32);
 static_assert(sizeof(gpu::CubeBuildConstants) == 16);
 static_assert(sizeof(gpu::ObjectConstants) == 128,
               "push constants: 128 bytes is every device's minimum");

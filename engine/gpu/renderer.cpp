@@ -104,6 +104,10 @@ Result<std::unique_ptr<Renderer::Impl>> Renderer::buildImpl(ShaderCompiler& comp
                                                             Impl* previous) {
     auto next =
         std::make_unique<Impl>(FeatureContext{ctx_, compiler, scene_, needs_, features_, options_});
+    next->fc.passStages = passStagesFor(scene_, options_);
+    // Every set-0 binding and push constant range names the pass stages: a reload that changes
+    // them keeps no feature.
+    if (previous && previous->fc.passStages != next->fc.passStages) previous = nullptr;
     TEXMAP_TRY(createFeatures(*next, previous));
     TEXMAP_TRY(buildFrameSet(*next));
     for (size_t i = 0; i < next->features.size(); ++i)
@@ -157,13 +161,13 @@ Status Renderer::buildFrameSet(Impl& next) {
                       createBuffer(ctx_, sizeof(gpu::FrameUniforms),
                                    VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame uniforms"));
     next.frameSet.bindings = {
-        {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAllPassStages}};
+        {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, next.fc.passStages}};
     for (const auto& f : next.features)
         for (const BindingDesc& b : f->frameBindings()) next.frameSet.bindings.push_back(b);
     TEXMAP_TRY_ASSIGN(
         next.frameLayout,
         PassLayout::create(
-            ctx_, {"frame", {next.frameSet}, sizeof(gpu::ObjectConstants), kAllPassStages}));
+            ctx_, {"frame", {next.frameSet}, sizeof(gpu::ObjectConstants), next.fc.passStages}));
     TEXMAP_TRY_ASSIGN(next.frameDescriptors, next.frameLayout.allocate(0));
     DescriptorWriter writer;
     writer.buffer(next.frameDescriptors, gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
@@ -351,7 +355,7 @@ Status Renderer::render(const FrameInputs& inputs, RenderTarget& target, RenderT
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                             impl_->frameLayout.pipelineLayout(), 0, 1, &impl_->frameDescriptors, 0,
                             nullptr);
-    const DrawContext dc{cmd, view};
+    const DrawContext dc{cmd, view, impl_->fc.passStages};
     for (const auto& f : impl_->features) f->recordDraws(dc);
     vkCmdEndRendering(cmd);
     timer.mark(cmd, 1);

@@ -11,6 +11,7 @@
 
 #include "core/environment_faces.h"
 #include "core/tangents.h"
+#include "displacement.h"
 #include "environment_cube.h"
 #include "exact_shapes.h"
 #include "lookup_verifier.h"
@@ -122,6 +123,14 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
     std::vector<bool> checked(scene.materials.size(), false);
     std::vector<BvhTriangle> triangles;
     std::map<const Mesh*, std::shared_ptr<const std::vector<glm::vec4>>> tangents;
+    std::map<std::pair<const Mesh*, size_t>, std::shared_ptr<const Mesh>> displaced;
+    // The materials' data first: displacement reads the height maps and the noise tables.
+    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    auto materialContext =
+        std::make_shared<const MaterialContext>(MaterialContext::create(scene, threads));
+    if (!materialContext->error.empty()) return makeError(materialContext->error);
+    TEXMAP_TRY_ASSIGN(BumpTextures bumpTextureSet, BumpTextures::create(scene));
+    auto bumpTextures = std::make_shared<const BumpTextures>(std::move(bumpTextureSet));
     for (size_t o = 0; o < scene.objects.size(); ++o) {
         const SceneObject& object = scene.objects[o];
         const std::string where = "object " + std::to_string(o) + " (\"" + object.name + "\")";
@@ -141,17 +150,34 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
 
         Object prepared;
         prepared.mesh = object.mesh;
+        const MaterialDesc& material = scene.materials[object.material];
+        if (material.surface.displacement.enabled) {
+            // Displacement: the refined, displaced mesh (displacement.h) in the base's place,
+            // one per (mesh, material).
+            auto& cached = displaced[{object.mesh.get(), object.material}];
+            if (!cached) {
+                auto& base = tangents[object.mesh.get()];
+                if (!base)
+                    base =
+                        std::make_shared<const std::vector<glm::vec4>>(meshTangents(*object.mesh));
+                const std::shared_ptr<const Texture>& height =
+                    bumpTextures->textures[object.material];
+                cached = displacedMesh(*object.mesh, *base, material.surface, height.get(),
+                                       materialContext->noise.get());
+            }
+            prepared.mesh = cached;
+        }
         prepared.model = object.model;
         prepared.inverseLinear = glm::inverse(linear);
         prepared.normalMatrix = glm::transpose(prepared.inverseLinear);
         prepared.material = object.material;
-        prepared.exact = exactShapes ? exactShape(*object.mesh, scene.materials[object.material])
-                                     : MeshShape::Triangles;
+        prepared.exact = exactShapes ? exactShape(*prepared.mesh, material) : MeshShape::Triangles;
         // The tangent frames both renderers use (core/tangents.h), for bumped materials only.
-        if (scene.materials[object.material].surface.bump.source != BumpSource::None) {
-            auto& cached = tangents[object.mesh.get()];
+        if (material.surface.bump.source != BumpSource::None) {
+            auto& cached = tangents[prepared.mesh.get()];
             if (!cached)
-                cached = std::make_shared<const std::vector<glm::vec4>>(meshTangents(*object.mesh));
+                cached =
+                    std::make_shared<const std::vector<glm::vec4>>(meshTangents(*prepared.mesh));
             prepared.tangents = cached;
         }
         tracer.objects_.push_back(prepared);
@@ -160,7 +186,7 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
             continue;
         }
 
-        const Mesh& mesh = *object.mesh;
+        const Mesh& mesh = *prepared.mesh;
         std::vector<glm::dvec3> world(mesh.positions.size());
         for (size_t i = 0; i < world.size(); ++i)
             world[i] = glm::dvec3(object.model * glm::dvec4(glm::dvec3(mesh.positions[i]), 1.0));
@@ -175,12 +201,8 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
         }
     }
     tracer.bvh_ = std::make_shared<const Bvh>(std::move(triangles));
-    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-    tracer.materialContext_ =
-        std::make_shared<const MaterialContext>(MaterialContext::create(scene, threads));
-    if (!tracer.materialContext_->error.empty()) return makeError(tracer.materialContext_->error);
-    TEXMAP_TRY_ASSIGN(BumpTextures bumpTextures, BumpTextures::create(scene));
-    tracer.bumpTextures_ = std::make_shared<const BumpTextures>(std::move(bumpTextures));
+    tracer.materialContext_ = materialContext;
+    tracer.bumpTextures_ = bumpTextures;
     return tracer;
 }
 

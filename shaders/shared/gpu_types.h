@@ -35,6 +35,9 @@ TEXMAP_CONST kBumpNoise = 3u;   // the analytic gradient of the lecture's noise
 // Bit 4: the material reflects the environment cube (reflectance > 0;
 // shaders/common/reflection.glsl).
 TEXMAP_CONST kShadingReflect = 16u;
+// Bit 5: the material displaces its surface in the tessellation stages (core/surface_options.h,
+// "displacement"; shaders/surface.tesc.glsl and surface.tese.glsl).
+TEXMAP_CONST kShadingTessellated = 32u;
 
 TEXMAP_CONST kLightDirectional = 0u;
 TEXMAP_CONST kLightPoint = 1u;
@@ -59,6 +62,12 @@ TEXMAP_CONST kBindingMaterialTexture = 0u;
 TEXMAP_CONST kBindingBakedField = kBindingMaterialTexture;
 // Set 1: a bump source's texture (a vector map or a height map), whatever the kind.
 TEXMAP_CONST kBindingBumpTexture = 1u;
+// Set 1 of the compute refinement (shaders/displace_refine.comp.glsl), beside the height map at
+// kBindingBumpTexture: the base mesh's vertices, the refined vertices' sources (DisplaceSource)
+// and the refined vertices it writes (both vertex arrays as 12 floats per gpu::Vertex).
+TEXMAP_CONST kBindingRefineBase = 2u;
+TEXMAP_CONST kBindingRefineSources = 3u;
+TEXMAP_CONST kBindingRefineOut = 4u;
 
 // Specialization constant 0 of the noise family (materials/noise.glsl, marble, wood, mottled):
 // a bit mask.
@@ -132,6 +141,9 @@ struct MaterialParams {
     // x = reflectance k (colour = (1 - k) lit + k environment), y = roughness (the cube's LOD is
     // roughness * (levels - 1)); zero where the material reflects nothing.
     vec4 surfaceReflect;
+    // x = displacement amount a (P = p + a h n), y = the level (core/displacement.h's
+    // displacementLevel, already clamped to [1, 64]); zero where the material does not displace.
+    vec4 surfaceDisplace;
 };
 
 // The lecture's noise tables (engine/core/noise_tables.h): G as float, P packed four to a uvec4
@@ -146,7 +158,13 @@ struct NoiseTablesGpu {
     vec4 turbulenceMean;         // x = mean |n| with Hermite weights, y = with quintic weights
 };
 
-// Per draw, as push constants.
+// One vertex of a compute-refined mesh (core/displacement.h, RefinedVertex): the weights of
+// three base vertices.
+struct DisplaceSource {
+    uvec4 base;     // xyz the base vertex indices
+    vec4 weights;   // xyz their barycentric weights
+};
+
 // Per draw, as push constants: 128 bytes, the minimum maxPushConstantsSize every device has.
 struct ObjectConstants {
     mat4 modelView;         // object to view space (view * model, computed in double)

@@ -102,6 +102,28 @@ std::vector<Variant> shadingVariants() {
     };
 }
 
+// Displacement (displacement.json): the middle sphere displaced at levels 1 to 64, in the
+// tessellation stages and by the compute refinement (level 64 by compute is left out: its 5.9
+// million refined triangles take 0.4 GB of buffers), beside the same sphere bumped only.
+std::vector<Variant> displacementVariants() {
+    const std::string others = "objects.2.material=bump-only";
+    std::vector<Variant> out = {
+        {"bump only (three spheres)", {"objects.1.material=bump-only", others}}};
+    static const char* const names[] = {
+        "tessellation, level 1",       "tessellation, level 4",       "tessellation, level 16",
+        "tessellation, level 64",      "compute refinement, level 1", "compute refinement, level 4",
+        "compute refinement, level 16"};
+    const int levels[] = {1, 4, 16, 64, 1, 4, 16};
+    for (int i = 0; i < 7; ++i) {
+        Variant v{names[i],
+                  {others, "materials.displaced.displacement.level=" + std::to_string(levels[i])}};
+        if (i >= 4) v.overrides.push_back("materials.displaced.displacement.method=compute");
+        out.push_back(v);
+    }
+    out.push_back({"displacement.json as it is", {}});
+    return out;
+}
+
 }  // namespace
 
 int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int height,
@@ -112,6 +134,10 @@ int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int h
                 lpThreads ? lpThreads : "(unset: all cores)");
     Status status = table(ctx, compiler, "bump.json", bumpVariants(), width, height, path);
     if (status) status = table(ctx, compiler, "phong.json", shadingVariants(), width, height, path);
+    // Displacement is raster only (the compute path refuses it).
+    if (status && path == RenderPath::Raster)
+        status =
+            table(ctx, compiler, "displacement.json", displacementVariants(), width, height, path);
     if (!status) {
         std::fprintf(stderr, "texmap: bench shading: %s\n", status.error().message.c_str());
         return 1;

@@ -1,11 +1,13 @@
 // texmap render and texmap explain: a scene on the GPU, written to PNG/EXR; what it builds.
 #include <cstdio>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "commands.h"
 #include "core/defects.h"
+#include "core/displacement.h"
 #include "core/frame.h"
 #include "core/mesh_storage.h"
 #include "core/scene.h"
@@ -85,6 +87,40 @@ void printMeshStorage(const Scene& scene, bool soup) {
                 order.size());
 }
 
+// Per displaced (material, mesh): the refined surface's vertex and triangle counts
+// (core/displacement.h) and what they cost: stored once by the compute refinement, or generated
+// by the tessellator every frame and never stored (the lecture's storage point: displacement
+// multiplies the geometry, bump mapping costs one texture).
+void printDisplacement(const Scene& scene) {
+    std::set<std::pair<size_t, const Mesh*>> seen;
+    bool header = false;
+    for (const SceneObject& o : scene.objects) {
+        const SurfaceOptions& s = scene.materials[o.material].surface;
+        if (!s.displacement.enabled || !seen.insert({o.material, o.mesh.get()}).second) continue;
+        if (!header)
+            std::printf(
+                "\ndisplacement: (refined per base triangle by the spec's tessellation "
+                "pattern)\n  %-12s %5s %10s %10s %12s %12s  %s\n",
+                "method", "level", "vertices", "triangles", "stored bytes", "base bytes",
+                "material on mesh");
+        header = true;
+        const uint32_t level = displacementLevel(s.displacement.level);
+        const RefinedSize r = refinedSize(*o.mesh, level);
+        const MeshStorage base = meshStorage(*o.mesh, sizeof(gpu::Vertex));
+        const bool compute = s.displacement.method == DisplacementMethod::Compute;
+        // The compute refinement keeps the refined vertices and indices, and (with the
+        // renderer, for a rebuild) its source records and a copy of the base vertices: all counted.
+        const uint64_t stored =
+            compute ? r.vertexBytes + r.indexBytes + r.sourceBytes + 48 * o.mesh->positions.size()
+                    : 0;
+        std::printf("  %-12s %5u %10llu %10llu %12llu %12zu  %s on %s%s\n",
+                    compute ? "compute" : "tessellation", level, (unsigned long long)r.vertices,
+                    (unsigned long long)r.triangles, (unsigned long long)stored, base.indexedBytes,
+                    scene.materials[o.material].name.c_str(), o.mesh->name.c_str(),
+                    compute ? "" : " (generated each frame, not stored)");
+    }
+}
+
 }  // namespace
 
 int commandExplain(const Args& a) {
@@ -105,6 +141,7 @@ int commandExplain(const Args& a) {
     printDevice(*gpu->context);
     printBuilt(gpu->context->objects().since(mark));
     printMeshStorage(*scene, a.soup);
+    printDisplacement(*scene);
     std::printf("\npath: %s\n", renderPathName(a.path));
     for (const std::string& pass : (*renderer)->passes()) std::printf("  pass: %s\n", pass.c_str());
     std::printf("\nshaders:\n");

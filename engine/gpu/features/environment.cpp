@@ -40,7 +40,7 @@ Status EnvironmentFeature::buildPipelines(FeatureContext& fc, const SetDesc& fra
         TEXMAP_TRY_ASSIGN(layout, PassLayout::create(fc.ctx, {"background pass",
                                                               {shared},
                                                               sizeof(gpu::ObjectConstants),
-                                                              kAllPassStages}));
+                                                              fc.passStages}));
     }
     TEXMAP_TRY_ASSIGN(
         std::vector<uint32_t> vertex,
@@ -73,7 +73,7 @@ Status EnvironmentFeature::buildPipelines(FeatureContext& fc, const SetDesc& fra
 void EnvironmentFeature::recordDraws(const DrawContext& dc) {
     if (!background) return;  // the compute path
     gpu::ObjectConstants none{};
-    vkCmdPushConstants(dc.commands, layout.pipelineLayout(), kAllPassStages, 0, sizeof none, &none);
+    vkCmdPushConstants(dc.commands, layout.pipelineLayout(), dc.passStages, 0, sizeof none, &none);
     vkCmdBindPipeline(dc.commands, VK_PIPELINE_BIND_POINT_GRAPHICS, background);
     vkCmdDraw(dc.commands, 3, 1, 0, 0);  // one triangle over the screen
 }

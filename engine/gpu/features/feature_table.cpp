@@ -1,6 +1,7 @@
 #include "feature_table.h"
 
 #include "compute_output.h"
+#include "displacement.h"
 #include "environment.h"
 #include "environment_cube.h"
 #include "material_textures.h"
@@ -28,6 +29,8 @@ const FeatureInfo kRayCastOnRasterPath = {kRayCastFeature.name, kRayCastFeature.
                                           nullptr};
 const FeatureInfo kWavefrontShadeOnRasterPath = {
     kWavefrontShadeFeature.name, kWavefrontShadeFeature.builds, computeOnly, nullptr};
+const FeatureInfo kDisplacementOnComputePath = {kDisplacementFeature.name,
+                                                kDisplacementFeature.builds, rasterOnly, nullptr};
 const FeatureInfo kComputeOutputOnRasterPath = {kComputeOutputFeature.name,
                                                 kComputeOutputFeature.builds, computeOnly, nullptr};
 
@@ -37,17 +40,18 @@ const FeatureInfo* const kRaster[] = {&kMeshesFeature,
                                       &kNoiseTablesFeature,
                                       &kMaterialTexturesFeature,
                                       &kNoiseBakeFeature,
+                                      &kDisplacementFeature,
                                       &kEnvironmentFeature,
                                       &kEnvironmentCubeFeature,
                                       &kSurfacesFeature,
                                       &kRayCastOnRasterPath,
                                       &kWavefrontShadeOnRasterPath,
                                       &kComputeOutputOnRasterPath};
-const FeatureInfo* const kCompute[] = {&kMeshesOnComputePath,     &kNoiseTablesFeature,
-                                       &kMaterialTexturesFeature, &kNoiseBakeFeature,
-                                       &kEnvironmentFeature,      &kEnvironmentCubeFeature,
-                                       &kSurfacesFeature,         &kRayCastFeature,
-                                       &kWavefrontShadeFeature,   &kComputeOutputFeature};
+const FeatureInfo* const kCompute[] = {
+    &kMeshesOnComputePath,    &kNoiseTablesFeature,        &kMaterialTexturesFeature,
+    &kNoiseBakeFeature,       &kDisplacementOnComputePath, &kEnvironmentFeature,
+    &kEnvironmentCubeFeature, &kSurfacesFeature,           &kRayCastFeature,
+    &kWavefrontShadeFeature,  &kComputeOutputFeature};
 
 }  // namespace
 

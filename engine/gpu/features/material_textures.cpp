@@ -72,11 +72,11 @@ Result<std::unique_ptr<RenderFeature>> createMaterialTextures(FeatureContext& fc
         for (const TextureNeed& need : fc.needs.materials[i].textures) {
             TEXMAP_TRY_ASSIGN(MaterialTexture t, buildTexture(fc, fc.scene.materials[i], need));
             fc.textureLevels[i].push_back(t.image.desc.mipLevels);
-            fc.materialBindings.push_back({i,
-                                           {need.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                            VK_SHADER_STAGE_FRAGMENT_BIT},
-                                           t.image.view,
-                                           t.sampler});
+            fc.materialBindings.push_back(
+                {i,
+                 {need.binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fc.passStages},
+                 t.image.view,
+                 t.sampler});
             feature->textures.push_back(std::move(t));
         }
     }

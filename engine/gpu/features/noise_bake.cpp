@@ -34,6 +34,7 @@ class NoiseBakeFeature final : public RenderFeature {
     std::vector<Pipeline> pipelines;
     const Scene* scene = nullptr;
 
+    VkShaderStageFlags stages = kAllPassStages;  // FeatureContext::passStages
     Status buildPipelines(FeatureContext& fc, const SetDesc& frameSet) override;
     void recordPreparation(VkCommandBuffer cmd, VkDescriptorSet frameSet) override;
 };
@@ -48,7 +49,8 @@ Status NoiseBakeFeature::buildPipelines(FeatureContext& fc, const SetDesc& frame
         TEXMAP_TRY_ASSIGN(layout, PassLayout::create(fc.ctx, {"bake pass",
                                                               {shared, write},
                                                               sizeof(gpu::ObjectConstants),
-                                                              kAllPassStages}));
+                                                              fc.passStages}));
+        stages = fc.passStages;
         DescriptorWriter writer;
         for (BakedField& f : fields) {
             TEXMAP_TRY_ASSIGN(f.writeSet, layout.allocate(1));
@@ -93,8 +95,7 @@ void NoiseBakeFeature::recordPreparation(VkCommandBuffer cmd, VkDescriptorSet fr
                                 sets, 0, nullptr);
         gpu::ObjectConstants constants{};
         constants.indices = glm::uvec4(uint32_t(f.material), 0, 0, 0);
-        vkCmdPushConstants(cmd, layout.pipelineLayout(), kAllPassStages, 0, sizeof constants,
-                           &constants);
+        vkCmdPushConstants(cmd, layout.pipelineLayout(), stages, 0, sizeof constants, &constants);
         const uint32_t n = f.image.desc.width;
         vkCmdDispatch(cmd, (n + 7) / 8, (n + 7) / 8, n);
         transitionImage(cmd, f.image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);

@@ -12,8 +12,9 @@ namespace {
 class NoiseTablesFeature final : public RenderFeature {
   public:
     Buffer tables;
+    VkShaderStageFlags stages = kAllPassStages;  // FeatureContext::passStages
     std::vector<BindingDesc> frameBindings() const override {
-        return {{gpu::kBindingNoiseTables, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kAllPassStages}};
+        return {{gpu::kBindingNoiseTables, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stages}};
     }
     void writeFrameBindings(DescriptorWriter& w, VkDescriptorSet set) const override {
         w.buffer(set, gpu::kBindingNoiseTables, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, tables.buffer);
@@ -22,6 +23,7 @@ class NoiseTablesFeature final : public RenderFeature {
 
 Result<std::unique_ptr<RenderFeature>> createNoiseTables(FeatureContext& fc) {
     auto feature = std::make_unique<NoiseTablesFeature>();
+    feature->stages = fc.passStages;
     const gpu::NoiseTablesGpu g = packNoiseTables(makeNoiseTables(fc.scene.noiseSeed));
     TEXMAP_TRY_ASSIGN(
         feature->tables,

@@ -36,7 +36,13 @@ std::vector<uint32_t> shadeQueueOfMaterial(const Scene& scene, const SceneNeeds&
     return queues;
 }
 
-std::string computePathRefusal(const Scene&, const RendererOptions& options) {
+std::string computePathRefusal(const Scene& scene, const RendererOptions& options) {
+    for (const SceneObject& o : scene.objects)
+        if (o.material < scene.materials.size() &&
+            scene.materials[o.material].surface.displacement.enabled)
+            return "material \"" + scene.materials[o.material].name +
+                   "\" displaces its surface, and the compute path ray-casts the base meshes "
+                   "(their BVHs are built on the host before any refinement): use the raster path";
     if (hasDefect(options.defects, "seam-raw-derivative"))
         return "the seam-raw-derivative defect takes fragment derivatives (dFdx), which a compute "
                "shader does not have";

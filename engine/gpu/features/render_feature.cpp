@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "../../../shaders/shared/gpu_types.h"
+#include "core/surface_options.h"
+
 namespace texmap {
 
 Result<std::vector<uint32_t>> FeatureContext::compile(ShaderSource source,
@@ -26,6 +29,19 @@ std::vector<ComputeBand> computeBands(VkExtent2D extent) {
     for (uint32_t y = 0; y < extent.height; y += rows)
         bands.push_back({y, std::min(rows, extent.height - y)});
     return bands;
+}
+
+}  // namespace texmap
+
+namespace texmap {
+
+VkShaderStageFlags passStagesFor(const Scene& scene, const RendererOptions& options) {
+    if (options.path != RenderPath::Raster) return kAllPassStages;
+    for (const SceneObject& o : scene.objects)
+        if (o.material < scene.materials.size() &&
+            (shadingVariant(scene.materials[o.material].surface) & gpu::kShadingTessellated))
+            return kAllPassStages | kTessellationStages;
+    return kAllPassStages;
 }
 
 }  // namespace texmap

@@ -25,6 +25,12 @@ namespace texmap {
 // set-0 layouts of all passes are identically defined, so set 0 is bound once per frame.
 constexpr VkShaderStageFlags kAllPassStages =
     VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+// The tessellation stages of the displacement variant read the object's constants, the frame,
+// the materials and the noise tables too. They join those stage masks only in a scene that
+// tessellates (FeatureContext::passStages): lavapipe 22.3 does per-draw work for every stage a
+// layout names, and the viewer's soak grew 2.6-3.5 MiB instead of under 1 with them always on.
+constexpr VkShaderStageFlags kTessellationStages =
+    VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT | VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT;
 
 struct RendererOptions {
     // The colour target's format the pipelines are built for (a swapchain's, or RGBA32F for
@@ -55,6 +61,7 @@ struct MaterialBinding {
 
 struct GpuMeshes;
 struct WavefrontBuffers;
+struct DisplacedMeshes;
 
 // A shader compiled ahead of a pipeline rebuild (hot reload compiles off the render thread; the
 // rebuild then only looks its sources up).
@@ -72,11 +79,14 @@ struct FeatureContext {
     const SceneNeeds& needs;
     const SceneFeatures& features;
     const RendererOptions& options;
+    // The stages of the push constants and the shared set-0 bindings (passStagesFor).
+    VkShaderStageFlags passStages = kAllPassStages;
 
     const GpuMeshes* meshes = nullptr;                 // meshes feature
     std::vector<MaterialBinding> materialBindings;     // material textures and noise bake
     std::vector<std::vector<uint32_t>> textureLevels;  // per material: mip levels per texture
     const WavefrontBuffers* wavefront = nullptr;       // ray cast (compute path)
+    const DisplacedMeshes* displaced = nullptr;        // displacement (compute refinement)
 
     // Compiles with the defects' shader defines; records the source files (the viewer watches
     // them) and the cache state (explain prints it). A source found in `precompiled` is taken
@@ -99,7 +109,12 @@ struct FeatureContext {
 struct DrawContext {
     VkCommandBuffer commands = VK_NULL_HANDLE;
     glm::dmat4 view{1.0};  // world to view space, in double (camera-relative drawing)
+    VkShaderStageFlags passStages = kAllPassStages;  // FeatureContext::passStages
 };
+
+// kAllPassStages, plus kTessellationStages where a used material displaces in the tessellation
+// stages (raster path).
+VkShaderStageFlags passStagesFor(const Scene& scene, const RendererOptions& options);
 
 // What a feature prepares a frame with before its commands are recorded: per-frame host data
 // (the previous frame's submission has completed) and resources that follow the target's size.

@@ -1,5 +1,6 @@
 #include "surfaces.h"
 
+#include <algorithm>
 #include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <map>
@@ -8,11 +9,19 @@
 #include "../../../shaders/shared/gpu_types.h"
 #include "../pipelines.h"
 #include "../resources.h"
+#include "core/displacement.h"
+#include "displacement.h"
 #include "meshes.h"
 
 namespace texmap {
 
 namespace {
+
+// Measured on lavapipe (Mesa 22.3.6): one draw whose tessellator makes more than about 2^17
+// triangles comes out wrong (a 4 x 8 sphere, 48 patches: right at level 40, 115,200 triangles;
+// wrong at 44, 139,392), so tessellated meshes are drawn in chunks of patches that stay under
+// half of that.
+constexpr uint64_t kMaxTessellatedTrianglesPerDraw = 65536;
 
 // The materials that share one surface pipeline: same kind and variant (hence the same shader and
 // the same set-1 bindings).
@@ -29,6 +38,9 @@ class SurfacesFeature final : public RenderFeature {
   public:
     const Scene* scene = nullptr;
     const GpuMeshes* meshes = nullptr;
+    const DisplacedMeshes* displaced =
+        nullptr;  // compute-refined meshes, drawn in the base's place
+    VkShaderStageFlags stages = kAllPassStages;  // FeatureContext::passStages
     Buffer materials;
     std::vector<SurfaceGroup> groups;
     std::vector<int> groupOf;                   // per material; -1 unused
@@ -36,7 +48,7 @@ class SurfacesFeature final : public RenderFeature {
     std::vector<MaterialBinding> bindings;
 
     std::vector<BindingDesc> frameBindings() const override {
-        return {{gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kAllPassStages}};
+        return {{gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stages}};
     }
     void writeFrameBindings(DescriptorWriter& w, VkDescriptorSet set) const override {
         w.buffer(set, gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, materials.buffer);
@@ -47,6 +59,12 @@ class SurfacesFeature final : public RenderFeature {
     Status buildLayouts(FeatureContext& fc, const SetDesc& frameSet);
     Status buildGroupPipeline(FeatureContext& fc, SurfaceGroup& group,
                               const std::vector<uint32_t>& vertex);
+    Status addTessellationStages(FeatureContext& fc, const SurfaceGroup& group,
+                                 const std::map<std::string, std::string>& defines,
+                                 GraphicsPipelineDesc& desc);
+    // The tessellated variant's vertex, control and evaluation stages (compiled per group: the
+    // evaluation stage reads the group's bump source).
+    std::vector<std::vector<uint32_t>> tessellationSpirv;
 };
 
 Result<Buffer> packMaterials(FeatureContext& fc) {
@@ -85,7 +103,7 @@ Status SurfacesFeature::buildLayouts(FeatureContext& fc, const SetDesc& frameSet
         }
         TEXMAP_TRY_ASSIGN(
             g.layout, PassLayout::create(fc.ctx, {"surface/" + g.kind, sets,
-                                                  sizeof(gpu::ObjectConstants), kAllPassStages}));
+                                                  sizeof(gpu::ObjectConstants), fc.passStages}));
     }
     DescriptorWriter writer;
     materialSets.assign(scene->materials.size(), VK_NULL_HANDLE);
@@ -97,6 +115,42 @@ Status SurfacesFeature::buildLayouts(FeatureContext& fc, const SetDesc& frameSet
                 writer.sampledImage(materialSets[i], b.desc.binding, b.view, b.sampler);
     }
     writer.update(fc.ctx.device());
+    return Ok{};
+}
+
+// Displacement in the tessellation stages (core/surface_options.h, "displacement"): the base
+// mesh's triangles are patches of three control points, refined and displaced by
+// surface.tesc.glsl and surface.tese.glsl, in place of the vertex stage's outputs.
+Status SurfacesFeature::addTessellationStages(FeatureContext& fc, const SurfaceGroup& g,
+                                              const std::map<std::string, std::string>& defines,
+                                              GraphicsPipelineDesc& desc) {
+    if (!fc.ctx.enabled().tessellationShader)
+        return makeError("a material displaces in the tessellation stages, which the device " +
+                         fc.ctx.info().name +
+                         " lacks (tessellationShader): use \"method\": \"compute\"");
+    std::string suffix;
+    for (const auto& [name, value] : defines) suffix += " + " + name;
+    TEXMAP_TRY_ASSIGN(std::vector<uint32_t> vertex,
+                      fc.compile({"surface_patch.vert.glsl", ShaderStage::Vertex, {}, {}},
+                                 "surface_patch.vert.glsl"));
+    TEXMAP_TRY_ASSIGN(
+        std::vector<uint32_t> control,
+        fc.compile({"surface.tesc.glsl", ShaderStage::TessControl, {}, {}}, "surface.tesc.glsl"));
+    TEXMAP_TRY_ASSIGN(std::vector<uint32_t> evaluation,
+                      fc.compile({"surface.tese.glsl", ShaderStage::TessEvaluation, defines, {}},
+                                 "surface.tese.glsl" + suffix));
+    tessellationSpirv.push_back(std::move(vertex));
+    tessellationSpirv.push_back(std::move(control));
+    tessellationSpirv.push_back(std::move(evaluation));
+    const size_t n = tessellationSpirv.size();
+    desc.stages[0] = {VK_SHADER_STAGE_VERTEX_BIT, &tessellationSpirv[n - 3], {}};
+    desc.stages.push_back(
+        {VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, &tessellationSpirv[n - 2], {}});
+    desc.stages.push_back({VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT,
+                           &tessellationSpirv[n - 1],
+                           {g.variant, g.shading}});
+    desc.topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
+    desc.patchControlPoints = 3;
     return Ok{};
 }
 
@@ -115,7 +169,8 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
                                   {{"texmap/material.glsl", materialFile}}},
                                  label));
     GraphicsPipelineDesc desc;
-    desc.label = "surface/" + g.kind;
+    desc.label = "surface/" + g.kind +
+                 (g.shading & gpu::kShadingTessellated ? std::string(" (tessellated)") : "");
     desc.stages = {{VK_SHADER_STAGE_VERTEX_BIT, &vertex, {g.variant, g.shading}},
                    {VK_SHADER_STAGE_FRAGMENT_BIT, &fragment, {g.variant, g.shading}}};
     desc.layout = g.layout.pipelineLayout();
@@ -127,6 +182,10 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
                       {VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, normal)},
                       {VK_FORMAT_R32G32_SFLOAT, offsetof(gpu::Vertex, uv)},
                       {VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, tangent)}}};
+    if (g.shading & gpu::kShadingTessellated) {
+        // (the bump's defines only: the evaluation stage reads the height, not the kind)
+        TEXMAP_TRY(addTessellationStages(fc, g, shadingDefines(g.shading), desc));
+    }
     TEXMAP_TRY_ASSIGN(g.pipeline, createGraphicsPipeline(fc.ctx, desc));
     fc.ctx.objects().describe(
         g.pipeline.serial(), "variant " + kind->variantName(g.variant) + ", " +
@@ -142,6 +201,8 @@ Status SurfacesFeature::buildPipelines(FeatureContext& fc, const SetDesc& frameS
     TEXMAP_TRY_ASSIGN(
         std::vector<uint32_t> vertex,
         fc.compile({"surface.vert.glsl", ShaderStage::Vertex, {}, {}}, "surface.vert.glsl"));
+    tessellationSpirv.clear();
+    tessellationSpirv.reserve(3 * groups.size());  // the stages point into it
     for (SurfaceGroup& g : groups) TEXMAP_TRY(buildGroupPipeline(fc, g, vertex));
     return Ok{};
 }
@@ -166,16 +227,29 @@ void SurfacesFeature::recordDraws(const DrawContext& dc) {
         for (int c = 0; c < 3; ++c)
             constants.normalColumns[c] = glm::vec4(glm::vec3(normalMatrix[c]), 0.0f);
         constants.indices = glm::uvec4(uint32_t(o.material), 0, 0, 0);
-        vkCmdPushConstants(dc.commands, layout, kAllPassStages, 0, sizeof constants, &constants);
-        const GpuMesh& mesh = meshes->at(o.mesh.get());
+        vkCmdPushConstants(dc.commands, layout, dc.passStages, 0, sizeof constants, &constants);
+        const GpuMesh* refined = displaced ? displaced->find(o.material, o.mesh.get()) : nullptr;
+        const GpuMesh& mesh = refined ? *refined : meshes->at(o.mesh.get());
         const VkDeviceSize offset = 0;
         const VkBuffer vertexBuffer = mesh.vertices.buffer;
         vkCmdBindVertexBuffers(dc.commands, 0, 1, &vertexBuffer, &offset);
-        if (mesh.indexed()) {
+        // A tessellated mesh goes in draws of at most kMaxTessellatedTrianglesPerDraw generated
+        // triangles (lavapipe 22.3 draws garbage beyond about 2^17 in one draw).
+        const uint32_t count = mesh.indexed() ? mesh.indexCount : mesh.vertexCount;
+        uint32_t step = count;
+        if (g.shading & gpu::kShadingTessellated) {
+            const uint64_t perPatch = patternTriangleCount(
+                displacementLevel(scene->materials[o.material].surface.displacement.level));
+            step = 3 * uint32_t(std::max<uint64_t>(1, kMaxTessellatedTrianglesPerDraw / perPatch));
+        }
+        if (mesh.indexed())
             vkCmdBindIndexBuffer(dc.commands, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(dc.commands, mesh.indexCount, 1, 0, 0, 0);
-        } else {
-            vkCmdDraw(dc.commands, mesh.vertexCount, 1, 0, 0);  // a soup (RendererOptions::soup)
+        for (uint32_t first = 0; first < count; first += step) {
+            const uint32_t n = std::min(step, count - first);
+            if (mesh.indexed())
+                vkCmdDrawIndexed(dc.commands, n, 1, first, 0, 0);
+            else
+                vkCmdDraw(dc.commands, n, 1, first, 0);  // a soup (RendererOptions::soup)
         }
     }
 }
@@ -212,6 +286,8 @@ Result<std::unique_ptr<RenderFeature>> createSurfaces(FeatureContext& fc) {
     auto feature = std::make_unique<SurfacesFeature>();
     feature->scene = &fc.scene;
     feature->meshes = fc.meshes;
+    feature->displaced = fc.displaced;
+    feature->stages = fc.passStages;
     feature->bindings = fc.materialBindings;
     TEXMAP_TRY_ASSIGN(feature->materials, packMaterials(fc));
     // The compute path shares only the materials buffer; it shades in wavefront_shade.h.
