@@ -69,6 +69,13 @@ TEST_F(DisplacementGpu, SceneMatchesReference) {
     printStats("displacement.json 320x180", result->stats);
     EXPECT_EQ(countNan(result->actual.rgba), 0u);
     expectWithin(*result, "scene", tessellationBudget(result->actual));
+    // The scene tests' other two checks (scene_test.cpp): the GPU covers what the reference sees
+    // within the silhouette allowance, and at most 0.5% of the pixels have an interval wider
+    // than 10/255.
+    const CompareStats& s = result->stats;
+    EXPECT_LE(std::abs(double(s.coveredActual) - double(s.coveredExpected)),
+              double(s.silhouettePixels));
+    EXPECT_LE(100.0 * double(s.intervalsWiderThan[2]) / (320.0 * 180.0), 0.5);
 }
 
 // The same scene with every displacement refined by the compute pass: the refined mesh is the
