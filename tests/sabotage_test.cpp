@@ -131,7 +131,17 @@ INSTANTIATE_TEST_SUITE_P(
                      3000,  // [5966, 5966]
                      2,
                      3000,
-                     "CubeFaceSwapped"}),
+                     "CubeFaceSwapped"},
+        // Displacement (displacement.json): each patch moves its copies of shared vertices
+        // along its own face normal, so the tessellated sphere's patches part (cracks) and its
+        // surface sits elsewhere; the compute refinement shares its vertices and is unaffected.
+        SabotageCase{"displace-face-normal",
+                     "displacement.json",
+                     {},
+                     600,  // [1224]
+                     -1,
+                     0,
+                     "DisplaceFaceNormal"}),
     [](const auto& param) { return std::string(param.param.label); });
 
 }  // namespace
