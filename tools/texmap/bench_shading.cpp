@@ -124,6 +124,16 @@ std::vector<Variant> displacementVariants() {
     return out;
 }
 
+// Environment mapping (envmap.json): as it is (the cube made from the panorama before the first
+// frame, the skybox and two reflecting materials), and with nothing reflecting (no cube: the
+// background is the latitude-longitude pass).
+std::vector<Variant> environmentVariants() {
+    return {{"envmap.json as it is", {}},
+            {"nothing reflects (reflectance 0)",
+             {"materials.mirror.reflectance=0", "materials.bumped-steel.reflectance=0",
+              "materials.bumped-steel.roughness=0"}}};
+}
+
 }  // namespace
 
 int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int height,
@@ -134,6 +144,8 @@ int commandBenchShading(Context& ctx, ShaderCompiler& compiler, int width, int h
                 lpThreads ? lpThreads : "(unset: all cores)");
     Status status = table(ctx, compiler, "bump.json", bumpVariants(), width, height, path);
     if (status) status = table(ctx, compiler, "phong.json", shadingVariants(), width, height, path);
+    if (status)
+        status = table(ctx, compiler, "envmap.json", environmentVariants(), width, height, path);
     // Displacement is raster only (the compute path refuses it).
     if (status && path == RenderPath::Raster)
         status =
