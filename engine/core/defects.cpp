@@ -53,6 +53,9 @@ const std::vector<DefectInfo>& allDefects() {
         {"displace-face-normal", "TEXMAP_DEFECT_DISPLACE_FACE_NORMAL",
          "displacement moves each triangle's copy of a shared vertex along that triangle's face "
          "normal instead of the shared vertex normal (neighbours pull apart: cracks)"},
+        {"cull-every-mesh", "",
+         "the surface pass culls back faces on every mesh, closed or not and wherever the "
+         "camera is (an open mesh's far side and a closed mesh seen from inside vanish)"},
         {"reflect-geometric-normal", "TEXMAP_DEFECT_REFLECT_GEOMETRIC_NORMAL",
          "environment mapping reflects about the triangle's geometric normal instead of the "
          "(bumped, interpolated) shading normal"},

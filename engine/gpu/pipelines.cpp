@@ -92,7 +92,8 @@ struct FixedFunction {
     VkPipelineColorBlendAttachmentState blendAttachment{};
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    VkDynamicState dynamicStates[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkDynamicState dynamicStates[3] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                       VK_DYNAMIC_STATE_CULL_MODE};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
 
@@ -123,7 +124,7 @@ struct FixedFunction {
                                          VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
         blend.attachmentCount = 1;
         blend.pAttachments = &blendAttachment;
-        dynamic.dynamicStateCount = 2;
+        dynamic.dynamicStateCount = d.dynamicCullMode ? 3 : 2;
         dynamic.pDynamicStates = dynamicStates;
         rendering.colorAttachmentCount = 1;
         rendering.pColorAttachmentFormats = &d.colorFormat;

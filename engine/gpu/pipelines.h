@@ -38,6 +38,8 @@ struct GraphicsPipelineDesc {
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     uint32_t patchControlPoints = 3;
     VkPolygonMode polygonMode = VK_POLYGON_MODE_FILL;
+    // The cull mode set per draw (vkCmdSetCullMode, core in Vulkan 1.3) instead of none.
+    bool dynamicCullMode = false;
 };
 
 Result<UniqueShaderModule> createShaderModule(Context& ctx, const std::vector<uint32_t>& spirv,

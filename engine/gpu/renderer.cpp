@@ -355,7 +355,7 @@ Status Renderer::render(const FrameInputs& inputs, RenderTarget& target, RenderT
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                             impl_->frameLayout.pipelineLayout(), 0, 1, &impl_->frameDescriptors, 0,
                             nullptr);
-    const DrawContext dc{cmd, view, impl_->fc.passStages};
+    const DrawContext dc{cmd, view, impl_->fc.passStages, cam.nearPlane};
     for (const auto& f : impl_->features) f->recordDraws(dc);
     vkCmdEndRendering(cmd);
     timer.mark(cmd, 1);

@@ -110,6 +110,7 @@ struct DrawContext {
     VkCommandBuffer commands = VK_NULL_HANDLE;
     glm::dmat4 view{1.0};  // world to view space, in double (camera-relative drawing)
     VkShaderStageFlags passStages = kAllPassStages;  // FeatureContext::passStages
+    double nearPlane = 0.0;  // the camera's (view-space depth); 0: unknown, nothing is culled
 };
 
 // kAllPassStages, plus kTessellationStages where a used material displaces in the tessellation

@@ -9,6 +9,8 @@
 #include "../../../shaders/shared/gpu_types.h"
 #include "../pipelines.h"
 #include "../resources.h"
+#include "core/closed_mesh.h"
+#include "core/defects.h"
 #include "core/displacement.h"
 #include "displacement.h"
 #include "meshes.h"
@@ -43,7 +45,13 @@ class SurfacesFeature final : public RenderFeature {
     VkShaderStageFlags stages = kAllPassStages;  // FeatureContext::passStages
     Buffer materials;
     std::vector<SurfaceGroup> groups;
-    std::vector<int> groupOf;                   // per material; -1 unused
+    std::vector<int> groupOf;  // per material; -1 unused
+    // Per object: its mesh is closed and faces out (core/closed_mesh.h) and nothing moves its
+    // surface (displacement), so its back faces may be culled where cullBackFaces allows; and
+    // its mesh's box (object space). With the cull-every-mesh defect, every object.
+    std::vector<bool> cullable;
+    std::vector<MeshBox> boxes;
+    bool cullAll = false;
     std::vector<VkDescriptorSet> materialSets;  // per material; null when it has none
     std::vector<MaterialBinding> bindings;
 
@@ -55,6 +63,9 @@ class SurfacesFeature final : public RenderFeature {
     }
     Status buildPipelines(FeatureContext& fc, const SetDesc& frameSet) override;
     void recordDraws(const DrawContext& dc) override;
+
+    std::vector<std::string> passes() const override;
+    VkCullModeFlags cullMode(size_t object, const DrawContext& dc) const;
 
     Status buildLayouts(FeatureContext& fc, const SetDesc& frameSet);
     Status buildGroupPipeline(FeatureContext& fc, SurfaceGroup& group,
@@ -177,6 +188,7 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
     desc.colorFormat = fc.options.colorFormat;
     desc.depthFormat = fc.options.depthFormat;
     desc.polygonMode = fc.options.wireframe ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
+    desc.dynamicCullMode = true;  // per object: SurfacesFeature::cullMode
     desc.vertices = {sizeof(gpu::Vertex),
                      {{VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)},
                       {VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, normal)},
@@ -207,6 +219,38 @@ Status SurfacesFeature::buildPipelines(FeatureContext& fc, const SetDesc& frameS
     return Ok{};
 }
 
+// Back faces are culled for a cullable object whose box lies wholly beyond the near plane (every
+// corner's view-space depth above it): then the camera is outside the solid and no clipping cuts
+// it open, so every pixel's first surface is a front face (core/closed_mesh.h) and skipping the
+// back faces (about half the triangles, and the fragments of those drawn before the front ones)
+// leaves the picture as it is. A mirroring model matrix (negative determinant) turns the winding
+// over: its front faces are then the clockwise ones. Measured with texmap bench frames (README,
+// "Frames against glmark2"): the cube and sphere rows take 0.55-0.7 of their time.
+VkCullModeFlags SurfacesFeature::cullMode(size_t object, const DrawContext& dc) const {
+    const SceneObject& o = scene->objects[object];
+    const glm::dmat4 modelView = dc.view * o.model;
+    const bool mirrored = glm::determinant(glm::dmat3(modelView)) < 0.0;
+    if (cullAll) return VK_CULL_MODE_BACK_BIT;  // the defect: whatever the mesh and camera
+    if (!cullable[object] || !(dc.nearPlane > 0.0)) return VK_CULL_MODE_NONE;
+    const MeshBox& b = boxes[object];
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y,
+                           corner & 4 ? b.hi.z : b.lo.z);
+        const double depth = -(modelView * glm::dvec4(p, 1.0)).z;  // view space looks down -z
+        if (!(depth > dc.nearPlane)) return VK_CULL_MODE_NONE;
+    }
+    return mirrored ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
+}
+
+std::vector<std::string> SurfacesFeature::passes() const {
+    if (groups.empty()) return {};
+    size_t closed = 0;
+    for (bool c : cullable) closed += c ? 1 : 0;
+    return {"surfaces: " + std::to_string(scene->objects.size()) + " draws, " +
+            std::to_string(closed) +
+            " of closed meshes (back faces culled while wholly beyond the near plane)"};
+}
+
 void SurfacesFeature::recordDraws(const DrawContext& dc) {
     if (groups.empty()) return;  // the compute path
     VkPipeline bound = VK_NULL_HANDLE;
@@ -228,6 +272,7 @@ void SurfacesFeature::recordDraws(const DrawContext& dc) {
             constants.normalColumns[c] = glm::vec4(glm::vec3(normalMatrix[c]), 0.0f);
         constants.indices = glm::uvec4(uint32_t(o.material), 0, 0, 0);
         vkCmdPushConstants(dc.commands, layout, dc.passStages, 0, sizeof constants, &constants);
+        vkCmdSetCullMode(dc.commands, cullMode(size_t(&o - scene->objects.data()), dc));
         const GpuMesh* refined = displaced ? displaced->find(o.material, o.mesh.get()) : nullptr;
         const GpuMesh& mesh = refined ? *refined : meshes->at(o.mesh.get());
         const VkDeviceSize offset = 0;
@@ -292,6 +337,17 @@ Result<std::unique_ptr<RenderFeature>> createSurfaces(FeatureContext& fc) {
     TEXMAP_TRY_ASSIGN(feature->materials, packMaterials(fc));
     // The compute path shares only the materials buffer; it shades in wavefront_shade.h.
     if (fc.options.path == RenderPath::Raster) groupMaterials(fc, *feature);
+    // Which objects may lose their back faces: closed, outward meshes (one check per mesh),
+    // filled (a wireframe shows every edge), not displaced.
+    std::map<const Mesh*, bool> closed;
+    for (const SceneObject& o : fc.scene.objects) {
+        auto [it, inserted] = closed.try_emplace(o.mesh.get(), false);
+        if (inserted) it->second = isClosedOutward(*o.mesh);
+        feature->cullable.push_back(it->second && !fc.options.wireframe &&
+                                    !fc.scene.materials[o.material].surface.displacement.enabled);
+        feature->boxes.push_back(meshBox(*o.mesh));
+    }
+    feature->cullAll = hasDefect(fc.options.defects, "cull-every-mesh");
     return std::unique_ptr<RenderFeature>(std::move(feature));
 }
 
