@@ -102,8 +102,10 @@ void expectFiniteRows(const fs::path& dir, const CommandResult& report) {
         }
         EXPECT_EQ(r.at("nan_pixels"), "0") << r.at("scene") << " " << r.at("setting");
         EXPECT_LE(std::stod(r.at("p999_255")), std::stod(r.at("max_255")));
-        // k = 8 truths carry their convergence (k = 4 against k = 8); same-sample truths none.
-        EXPECT_EQ(r.at("conv_rmse_255").empty(), r.at("truth_k") != "8") << r.at("knob");
+        // The scene's own truth (the Fixed knobs', k = 8) carries its convergence (k = 4
+        // against k = 8); the finest-setting, own-setting and same-sample truths none.
+        EXPECT_EQ(r.at("conv_rmse_255").empty(), r.at("truth") != "fixed") << r.at("knob");
+        if (r.at("truth") == "fixed") EXPECT_EQ(r.at("truth_k"), "8") << r.at("knob");
     }
     // A fresh cache: the references were rendered, not read.
     EXPECT_NE(report.output.find("rendered in"), std::string::npos) << report.output;
@@ -117,13 +119,31 @@ void expectOnlyTheScenesKnobs(const fs::path& dir) {
         ++points[r.at("scene") + "/" + r.at("knob")];
     }
     using Set = std::set<std::string>;
-    EXPECT_EQ(knobs["filtering"], (Set{"spp", "filter", "anisotropy", "lod bias", "lookup"}));
+    EXPECT_EQ(knobs["filtering"],
+              (Set{"spp", "filter", "anisotropy", "lod bias", "lookup", "shading"}));
     EXPECT_EQ(knobs["noise"], (Set{"spp", "octave clamp", "octaves", "weight", "bake",
-                                   "sphere mesh", "noise distance"}));
+                                   "sphere mesh", "shading", "noise distance"}));
     EXPECT_EQ(knobs["stripes_smooth"],
-              (Set{"spp", "stripes antialias", "sphere mesh", "stripes distance"}));
-    EXPECT_EQ(knobs["tiles"], (Set{"spp", "tiles antialias", "sphere mesh"}));
+              (Set{"spp", "stripes antialias", "sphere mesh", "shading", "stripes distance"}));
+    EXPECT_EQ(knobs["tiles"], (Set{"spp", "tiles antialias", "sphere mesh", "shading"}));
     for (const auto& [key, count] : points) EXPECT_EQ(count, 2) << key << ": two points a knob";
+}
+
+// The distance sweeps can fail: at 1e7 from the origin the naive float32 paths lose what the
+// rebased ones keep (the short run has each sweep's first point, rebased at 1, and its last,
+// naive at 1e7). Measured at 320x180: stripes_smooth 24.3/255 against 0.0001, noise 5.06/255
+// against 0.04.
+void expectNaiveFarPointsLoseThePicture(const fs::path& dir) {
+    std::map<std::string, double> rmse;
+    for (const auto& r : readCsv((dir / "report.csv").string()))
+        if (r.at("knob").find("distance") != std::string::npos)
+            rmse[r.at("scene") + " " + r.at("setting")] = std::stod(r.at("rmse_255"));
+    for (const char* scene : {"stripes_smooth", "noise"}) {
+        const std::string s = scene;
+        ASSERT_TRUE(rmse.count(s + " rebased 1e0") && rmse.count(s + " naive 1e7")) << s;
+        EXPECT_GT(rmse[s + " naive 1e7"], 1.0) << s;
+        EXPECT_GT(rmse[s + " naive 1e7"], 10.0 * rmse[s + " rebased 1e0"]) << s;
+    }
 }
 
 void expectPlots(const fs::path& dir) {
@@ -198,10 +218,69 @@ TEST(BenchReport, ShortReportEndToEnd) {
     std::printf("%s\n", report.output.c_str());
     expectFiniteRows(dir, report);
     expectOnlyTheScenesKnobs(dir);
+    expectNaiveFarPointsLoseThePicture(dir);
     expectPlots(dir);
     expectShardsMerge(dir);
     expectShardRunsEveryNthPoint(dir);
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+// --list on scenes written here: the knobs added for issue 13 find their targets as the scene
+// is written, and only there. Gouraud vs Phong on a material without bump or reflection (not on
+// the bumped or the reflecting one), the cube's face size where a material reflects and the
+// scene has an environment.cube, the tessellation level on every displacement (on the object or
+// on its material), and none of them on a scene without those.
+TEST(BenchReport, NewKnobsFindTheirTargets) {
+    const fs::path dir = fs::temp_directory_path() / "texmap-report-knobs";
+    fs::create_directories(dir);
+    auto write = [&](const char* name, const std::string& json) {
+        std::ofstream(dir / name) << json;
+        return (dir / name).string();
+    };
+    const std::string with = write("with.json", R"({
+      "camera": {"position": [0, 0, 5]},
+      "materials": {
+        "plain": {"kind": "stripes", "colors": ["#ff0000", "#0000ff"]},
+        "bumped": {"kind": "stripes", "bump": {"source": "noise", "strength": 0.1}},
+        "mirror": {"kind": "tiles", "reflectance": 0.5},
+        "displaced": {"kind": "stripes", "displacement": {"amount": 0.1, "level": 8}}},
+      "objects": [
+        {"mesh": "plane", "material": "plain"},
+        {"mesh": "plane", "material": "bumped"},
+        {"mesh": "sphere", "material": "mirror"},
+        {"mesh": "sphere", "material": "displaced"},
+        {"mesh": "plane", "material": "plain", "displacement": {"level": 2}}],
+      "environment": {"image": "x.exr", "cube": {"size": 64}}})");
+    const std::string without = write("without.json", R"({
+      "camera": {"position": [0, 0, 5]},
+      "objects": [{"mesh": "plane", "material": {"kind": "tiles", "reflectance": 0.5}}],
+      "environment": {"color": [0, 0, 0]}})");
+    const CommandResult r = run("'" TEXMAP_EXECUTABLE "' bench report --list '" + with + "' '" +
+                                without + "' --knobs 'spp,shading,cube size,tessellation'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string& o = r.output;
+    const size_t split = o.find("without:");
+    ASSERT_NE(split, std::string::npos) << o;
+    const std::string first = o.substr(0, split), second = o.substr(split);
+    EXPECT_NE(
+        first.find("gouraud                320x180, 1 spp  materials.plain.shading=gouraud\n"),
+        std::string::npos)
+        << first;
+    EXPECT_EQ(first.find("materials.bumped.shading"), std::string::npos) << first;
+    EXPECT_EQ(first.find("materials.mirror.shading"), std::string::npos) << first;
+    EXPECT_EQ(first.find("materials.displaced.shading"), std::string::npos) << first;
+    EXPECT_NE(first.find("environment.cube.size=32"), std::string::npos) << first;
+    EXPECT_NE(first.find("environment.cube.size=512"), std::string::npos) << first;
+    for (const char* level : {"1", "4", "16", "64"}) {
+        EXPECT_NE(first.find("objects.4.displacement.level=" + std::string(level) +
+                             " materials.displaced.displacement.level=" + level),
+                  std::string::npos)
+            << first;
+    }
+    EXPECT_EQ(second.find("shading"), std::string::npos) << second;
+    EXPECT_EQ(second.find("cube size"), std::string::npos) << second;
+    EXPECT_EQ(second.find("tessellation"), std::string::npos) << second;
+    fs::remove_all(dir);
 }
 
 TEST(RenderCheck, PrintsTheErrorAgainstTheReference) {

@@ -44,14 +44,23 @@ def read_rows(path):
 
 
 def series_name(r):
-    return r["knob"] + (f" ({r['group']})" if r["group"] else "")
+    name = r["knob"] + (f" ({r['group']})" if r["group"] else "")
+    # A knob whose points are measured against their own setting's truth (Hermite vs quintic)
+    # is not on the same scale as the rest: said in its legend entry, drawn hollow.
+    return name + (" [own truth]" if r["truth"] == "own" else "")
 
 
 def knob_styles(rows):
-    """A fixed colour and marker per series, the same in every scene's plot."""
+    """A marker per series, the same in every scene's plot, and a colour per series within one
+    scene (tab10's ten well-separated colours: a scene has at most ten series)."""
     names = list(OrderedDict.fromkeys(series_name(r) for r in rows))
-    cmap = plt.get_cmap("tab20")
-    return {n: (cmap(i % 20), MARKERS[i % len(MARKERS)]) for i, n in enumerate(names)}
+    markers = {n: MARKERS[i % len(MARKERS)] for i, n in enumerate(names)}
+    cmap = plt.get_cmap("tab10")
+
+    def styles(scene_rows):
+        mine = list(OrderedDict.fromkeys(series_name(r) for r in scene_rows))
+        return {n: (cmap(i % 10), markers[n]) for i, n in enumerate(mine)}
+    return styles
 
 
 def positive(v, floor=1e-3):
@@ -63,29 +72,36 @@ def draw_series(ax, rows, styles):
     for r in rows:
         groups.setdefault(series_name(r), []).append(r)
     for name, points in groups.items():
-        points.sort(key=lambda r: r["gpu_ms"])
+        points.sort(key=lambda r: r["x"])  # in the knob's own order: the line is its curve
         colour, marker = styles[name]
+        own = points[0]["truth"] == "own"
         xs = [r["gpu_ms"] for r in points]
         ys = [positive(r["rmse_255"]) for r in points]
         err = [[r["gpu_ms"] - r["gpu_ms_q1"] for r in points],
                [r["gpu_ms_q3"] - r["gpu_ms"] for r in points]]
-        ax.errorbar(xs, ys, xerr=err, color=colour, marker=marker, markersize=5, linewidth=1,
-                    alpha=0.85, capsize=2, label=name)
+        ax.errorbar(xs, ys, xerr=err, color=colour, marker=marker, markersize=6,
+                    linewidth=1.2, linestyle=":" if own else "-", alpha=0.9, capsize=2,
+                    markerfacecolor="none" if own else colour, label=name)
 
 
 def draw_pareto(ax, rows):
+    """The front as a staircase with numbered rings; returns the numbered list's lines."""
     front = sorted((r for r in rows if r.get("pareto") == "1"), key=lambda r: r["gpu_ms"])
     if not front:
-        return
+        return []
     xs = [r["gpu_ms"] for r in front]
     ys = [positive(r["rmse_255"]) for r in front]
-    ax.step(xs, ys, where="post", color="black", linewidth=2, alpha=0.35, zorder=0,
+    ax.step(xs, ys, where="post", color="black", linewidth=2.5, alpha=0.3, zorder=0,
             label="Pareto front")
-    ax.scatter(xs, ys, s=120, facecolors="none", edgecolors="black", linewidths=1.5, zorder=5)
-    for i, r in enumerate(front):
-        ax.annotate(f"{r['knob']}: {r['setting']}", (r["gpu_ms"], positive(r["rmse_255"])),
-                    textcoords="offset points", xytext=(8, 10 if i % 2 == 0 else -14),
-                    fontsize=8, fontweight="bold")
+    ax.scatter(xs, ys, s=170, facecolors="none", edgecolors="black", linewidths=1.5, zorder=5)
+    lines = []
+    for i, r in enumerate(front, 1):
+        ax.annotate(str(i), (r["gpu_ms"], positive(r["rmse_255"])), textcoords="offset points",
+                    xytext=(7, 7), fontsize=9, fontweight="bold", zorder=6,
+                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
+        lines.append(f"{i}  {r['knob']} = {r['setting']}: "
+                     f"{r['gpu_ms']:.3g} ms, RMSE {r['rmse_255']:.3g}")
+    return lines
 
 
 def draw_convergence(ax, rows):
@@ -93,35 +109,77 @@ def draw_convergence(ax, rows):
             if r["truth"] == "fixed" and not math.isnan(r["conv_rmse_255"])]
     if conv:
         ax.axhline(positive(conv[0]), color="grey", linestyle="--", linewidth=1,
-                   label=f"truth k=4 vs k=8 ({conv[0]:.2f})")
+                   label=f"truth's own error (k=4 vs k=8: {conv[0]:.2g})")
 
 
-def scene_plot(scene, rows, styles, out_dir):
+def log_limits(ax, values, axis):
+    """Log limits with a margin, so that a flat series is not drawn on the frame's edge."""
+    values = [v for v in values if v > 0 and not math.isnan(v)]
+    if not values:
+        return
+    lo, hi = min(values), max(values)
+    if hi / lo < 10:
+        mid = math.sqrt(lo * hi)
+        lo, hi = mid / 4, mid * 4
+    (ax.set_xlim if axis == "x" else ax.set_ylim)(lo / 1.6, hi * 1.6)
+
+
+def save_small(fig, path, **kwargs):
+    """Saves a PNG of at most 256 colours (a plot has few): a third of the RGB file's size, so
+    the plots can sit in the repository (docs/report/). Pillow comes with python3-matplotlib."""
+    fig.savefig(path, dpi=90, **kwargs)
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    with Image.open(path) as image:
+        small = image.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT)
+    small.save(path, optimize=True)
+
+
+def scene_plot(scene, rows, knob_style, out_dir):
+    styles = knob_style(rows)
     main_pixels = max(r["pixels"] for r in rows)
     main = [r for r in rows if r["pixels"] == main_pixels]
     small = [r for r in rows if r["pixels"] != main_pixels]
     panels = [(main, f"{main[0]['width']}x{main[0]['height']}")]
     if small:
         panels.append((small, f"{small[0]['width']}x{small[0]['height']}"))
-    fig, axes = plt.subplots(1, len(panels), figsize=(9 + 4.5 * (len(panels) - 1), 6.2),
-                             squeeze=False, gridspec_kw={"width_ratios": [2, 1][:len(panels)]})
+    fig, axes = plt.subplots(1, len(panels), figsize=(8.6 + 3.6 * (len(panels) - 1), 5.6),
+                             squeeze=False, gridspec_kw={"width_ratios": [2.3, 1][:len(panels)]})
+    front_lines = []
+    handles, labels = [], []
     for ax, (points, size) in zip(axes[0], panels):
         draw_series(ax, points, styles)
         if points is main:
-            draw_pareto(ax, points)
+            front_lines = draw_pareto(ax, points)
         draw_convergence(ax, points)
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel(f"GPU time per frame, ms (median of warm frames; bars: quartiles), {size}")
-        ax.set_ylabel("RMSE against the truth, 1/255 of the sRGB-encoded value")
+        log_limits(ax, [r["gpu_ms"] for r in points], "x")
+        log_limits(ax, [positive(r["rmse_255"]) for r in points] +
+                   [r["conv_rmse_255"] for r in points if r["truth"] == "fixed"], "y")
+        ax.set_xlabel(f"GPU ms per frame at {size} (median; bars: quartiles)" if points is main
+                      else f"GPU ms per frame at {size}")
         ax.grid(True, which="both", alpha=0.25)
-        ax.legend(fontsize=7, loc="best")
-    axes[0][0].set_title(f"{scene}: error against GPU time (lavapipe)")
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in labels:
+                handles.append(h)
+                labels.append(l)
+    axes[0][0].set_ylabel("RMSE against the truth (1/255, sRGB)")
+    axes[0][0].set_title(f"{scene}: error against GPU time",
+                         fontsize=11)
     if small:
-        axes[0][1].set_title("knobs drawn smaller (anisotropy is slow on lavapipe)")
+        axes[0][1].set_title("drawn smaller (anisotropy)", fontsize=10)
+    # The legend right of the axes and the front's numbered list below them, never over the
+    # points.
     fig.tight_layout()
+    legend = fig.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.0, 0.97),
+                        fontsize=8, frameon=False)
+    text = "Pareto front (ringed, numbered):\n" + "\n".join(front_lines)
+    front_text = fig.text(0.06, -0.01, text, va="top", ha="left", fontsize=8, family="monospace")
     path = os.path.join(out_dir, f"error_vs_time_{scene}.png")
-    fig.savefig(path, dpi=110)
+    save_small(fig, path, bbox_inches="tight", bbox_extra_artists=[legend, front_text])
     plt.close(fig)
     return path
 
@@ -130,32 +188,43 @@ def distance_plot(rows, out_dir):
     knobs = [k for k in DISTANCE_KNOBS if any(r["knob"] == k for r in rows)]
     if not knobs:
         return None
-    fig, axes = plt.subplots(1, len(knobs), figsize=(6.5 * len(knobs), 5.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(knobs), figsize=(6.2 * len(knobs), 5.4), squeeze=False,
+                             gridspec_kw={"width_ratios": [1] * len(knobs)})
     cmap = plt.get_cmap("tab10")
+    floor = 1e-4
     for ax, knob in zip(axes[0], knobs):
         lines = defaultdict(list)
         for r in rows:
             if r["knob"] == knob:
                 lines[(r["scene"], r["group"])].append(r)
-        scenes = list(OrderedDict.fromkeys(s for s, _ in lines))
+        scenes = list(OrderedDict.fromkeys(s for s, _ in sorted(lines)))
         for (scene, group), points in sorted(lines.items()):
             points.sort(key=lambda r: r["x"])
-            ax.plot([r["x"] for r in points], [positive(r["rmse_255"], 1e-4) for r in points],
-                    color=cmap(scenes.index(scene) % 10),
-                    linestyle="-" if group == "rebased" else "--",
-                    marker="o" if group == "rebased" else "x", label=f"{scene}, {group}")
+            naive = group != "rebased"
+            ax.plot([r["x"] for r in points], [positive(r["rmse_255"], floor) for r in points],
+                    color=cmap(scenes.index(scene) % 10), linestyle="--" if naive else "-",
+                    marker="x" if naive else "o", markersize=6 if naive else 4,
+                    linewidth=1.6 if naive else 1.2, alpha=0.95 if naive else 0.6)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("distance from the origin")
-        ax.set_ylabel("RMSE against the reference at the same samples, 1/255 sRGB")
-        ax.set_title(knob + (": offset of the noise" if knob.startswith("noise")
-                             else ": the whole scene moved"))
+        ax.set_title(knob + (": the noise's offset" if knob.startswith("noise")
+                             else ": the whole scene moved"), fontsize=11)
         ax.grid(True, which="both", alpha=0.25)
-        ax.legend(fontsize=8)
-    fig.suptitle("Precision far from the origin: naive float32 (dashed) vs rebased (solid)")
+        # One legend entry per scene (its colour) and one per style, below the axes.
+        handles = [plt.Line2D([], [], color=cmap(i % 10), linewidth=3) for i in range(len(scenes))]
+        handles += [plt.Line2D([], [], color="black", linestyle="--", marker="x"),
+                    plt.Line2D([], [], color="black", linestyle="-", marker="o", alpha=0.6)]
+        labels = scenes + ["naive (float32)", "rebased / camera-relative"]
+        ax.legend(handles, labels, fontsize=8, ncol=3, loc="upper center",
+                  bbox_to_anchor=(0.5, -0.13), frameon=False)
+    axes[0][0].set_ylabel(f"RMSE at the same samples (1/255 sRGB; 0 drawn at {floor:g})",
+                          fontsize=9)
+    fig.suptitle("Precision far from the origin at fixed quality: naive float32 (dashed) "
+                 "vs rebased (solid)", fontsize=11)
     fig.tight_layout()
     path = os.path.join(out_dir, "error_vs_distance.png")
-    fig.savefig(path, dpi=110)
+    save_small(fig, path, bbox_inches="tight")
     plt.close(fig)
     return path
 

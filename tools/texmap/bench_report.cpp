@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -235,13 +236,39 @@ Row pointRow(const PlannedPoint& p, const ReportOptions& o, int total, const Mea
     return r;
 }
 
-// Phase 2: the points on the GPU.
+// Validation messages of a device the sweep is done with: this error (the messages' count is
+// printed), for which the report exits with kExitValidation.
+const char* const kValidationStop = "the sweep stops at the validation messages";
+
+Status closeGpu(std::optional<Gpu>& gpu) {
+    const int status = gpu ? checkValidation(*gpu->context) : 0;
+    gpu.reset();
+    if (status != 0) return makeError(kValidationStop);
+    return Ok{};
+}
+
+// Phase 2: the points on the GPU, each scene on a device of its own: one scene's pipelines and
+// memory do not carry into the next scene's timings, and lavapipe (Mesa 22.3.6) crashed in
+// vkCreateGraphicsPipelines for displacement.json's tessellation pipeline on a device that had
+// drawn degenerate.json before (SIGBUS; the scene alone draws).
 Result<Table> measureAll(const std::vector<PlannedPoint>& points, int total, const ReportOptions& o,
-                         const std::map<std::string, ReferenceResult>& refs, Progress& progress,
-                         Gpu& gpu) {
+                         const std::map<std::string, ReferenceResult>& refs, Progress& progress) {
     Table table;
     std::map<std::string, ErrorStats> convergence;
+    std::optional<Gpu> device;
+    std::string deviceScene;
     for (const PlannedPoint& p : points) {
+        if (!device || p.scenePath != deviceScene) {
+            TEXMAP_TRY(closeGpu(device));
+            TEXMAP_TRY_ASSIGN(Gpu opened, openGpu(o.common));
+            device = std::move(opened);
+            deviceScene = p.scenePath;
+            if (table.rows.empty()) {
+                progress.log("");
+                printDevice(*device->context);
+            }
+        }
+        Gpu& gpu = *device;
         const std::string what = p.sceneName + ": " + p.knob->name + " = " + p.point.label;
         progress.startPoint(what);
         MeasureOptions mo;
@@ -272,6 +299,7 @@ Result<Table> measureAll(const std::vector<PlannedPoint>& points, int total, con
                      fixed(e.p999, 1) + ", max " + fixed(e.max, 1) +
                      (e.nanPixels ? ", NaN pixels " + std::to_string(e.nanPixels) : ""));
     }
+    TEXMAP_TRY(closeGpu(device));
     return table;
 }
 
@@ -311,14 +339,10 @@ int runReport(int argc, char** argv) {
         Progress progress(int(requests.size()), int(mine.size()));
         auto refs = references(requests, cache, progress);
         if (!refs) return fail(refs.error().message);
-        auto gpu = openGpu(o.common);
-        if (!gpu) return fail(gpu.error().message);
-        progress.log("");
-        printDevice(*gpu->context);
-        auto measured = measureAll(mine, int(plan->size()), o, *refs, progress, *gpu);
+        auto measured = measureAll(mine, int(plan->size()), o, *refs, progress);
+        if (!measured && measured.error().message == kValidationStop) return kExitValidation;
         if (!measured) return fail(measured.error().message);
         table = std::move(*measured);
-        if (int status = checkValidation(*gpu->context); status != 0) return status;
     }
     const bool complete = o.shards == 1;
     if (auto written = writeOutputs(table, o, complete); !written)

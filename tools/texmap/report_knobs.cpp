@@ -48,6 +48,7 @@ std::vector<MaterialTarget> usedMaterials(const SceneSource& scene,
     if (!doc.contains("objects") || !doc["objects"].is_array()) return out;
     auto wanted = [&](const json& m) {
         if (!m.is_object() || !m.contains("kind") || !m["kind"].is_string()) return false;
+        if (kinds.empty()) return true;
         for (const std::string& k : kinds)
             if (m["kind"].get<std::string>() == k) return true;
         return false;
@@ -144,14 +145,33 @@ std::vector<MaterialTarget> fractalMaterials(const SceneSource& s) {
     return out;
 }
 
-// "objects.I.mesh" of every sphere.
+// The material JSON of an object (inline or named), or null.
+const json* objectMaterial(const json& doc, const json& object) {
+    if (!object.contains("material")) return nullptr;
+    const json& m = object["material"];
+    if (m.is_object()) return &m;
+    if (m.is_string() && doc.contains("materials") && doc["materials"].is_object() &&
+        doc["materials"].contains(m.get<std::string>()))
+        return &doc["materials"][m.get<std::string>()];
+    return nullptr;
+}
+
+// Whether the object is displaced (a "displacement" object on it or on its material).
+bool displaced(const json& doc, const json& object) {
+    const json* m = objectMaterial(doc, object);
+    return object.contains("displacement") || (m && m->is_object() && m->contains("displacement"));
+}
+
+// "objects.I.mesh" of every sphere that is not displaced: a displaced sphere is refined by the
+// tessellation knob, and its base mesh times the tessellation is what costs (128 x 256 at level
+// 8 is 4M triangles: a minute per reference).
 std::vector<std::string> sphereMeshes(const SceneSource& s) {
     std::vector<std::string> out;
     const json& doc = s.document;
     if (!doc.contains("objects") || !doc["objects"].is_array()) return out;
     for (size_t i = 0; i < doc["objects"].size(); ++i) {
         const json& o = doc["objects"][i];
-        if (!o.is_object() || !o.contains("mesh")) continue;
+        if (!o.is_object() || !o.contains("mesh") || displaced(doc, o)) continue;
         const json& m = o["mesh"];
         if (m == "sphere" || (m.is_object() && text(m, "type", "") == "sphere"))
             out.push_back("objects." + std::to_string(i) + ".mesh");
@@ -201,7 +221,10 @@ std::vector<KnobPoint> anisotropyPoints(const SceneSource& s) {
     std::vector<KnobPoint> out;
     const auto images = mipmappedImages(s);
     if (images.empty()) return out;
-    for (int a : {1, 2, 4, 8, 16}) {
+    // Isotropic and 16x only: lavapipe gives the same picture for 2x, 4x, 8x and 16x (README,
+    // "Filtering"; 9.00/255 at each on degenerate.json), and one anisotropic frame of
+    // filtering.json takes seconds even at 40x22, so each point more costs minutes.
+    for (int a : {1, 16}) {
         std::vector<std::string> o = plainSampler(s, "trilinear");
         append(o, setOnAll(images, "anisotropy", std::to_string(a)));
         out.push_back(point(a == 1 ? "isotropic" : std::to_string(a) + "x", a, o));
@@ -291,9 +314,23 @@ std::vector<KnobPoint> bakePoints(const SceneSource& s) {
     return out;
 }
 
+// Stripes and tiles that show a pattern: two different colours (several example scenes use a
+// stripes material of one colour as a plain lit surface for their bump or reflection; there is
+// nothing to antialias or to lose far from the origin).
+std::vector<MaterialTarget> patterned(const SceneSource& s, const char* kind) {
+    std::vector<MaterialTarget> out;
+    for (const MaterialTarget& t : usedMaterials(s, {kind})) {
+        const json& j = *t.json;
+        const bool plain = j.contains("colors") && j["colors"].is_array() &&
+                           j["colors"].size() == 2 && j["colors"][0] == j["colors"][1];
+        if (!plain) out.push_back(t);
+    }
+    return out;
+}
+
 std::vector<KnobPoint> antialiasPoints(const SceneSource& s, const char* kind) {
     std::vector<KnobPoint> out;
-    const auto targets = usedMaterials(s, {kind});
+    const auto targets = patterned(s, kind);
     if (targets.empty()) return out;
     out.push_back(point("point-sampled", 0, setOnAll(targets, "antialias", "false")));
     out.push_back(point("box-filtered", 1, setOnAll(targets, "antialias", "true")));
@@ -323,6 +360,91 @@ std::vector<KnobPoint> spherePoints(const SceneSource& s) {
             o.push_back(m + "={\"type\": \"sphere\", \"rings\": " + std::to_string(rings) +
                         ", \"segments\": " + std::to_string(2 * rings) + "}");
         out.push_back(point(std::to_string(rings) + " x " + std::to_string(2 * rings), rings, o));
+    }
+    return out;
+}
+
+// Gouraud (per-vertex lighting) against Phong (per-fragment, the truth): every used material
+// that may be drawn either way, i.e. without a bump and without a reflection (both need
+// per-fragment shading: core/surface_options.h, "gouraud" with either is an error) and without a
+// displacement.
+std::vector<MaterialTarget> gouraudCapableMaterials(const SceneSource& s) {
+    std::vector<MaterialTarget> out;
+    for (const MaterialTarget& t : usedMaterials(s, {})) {
+        const json& j = *t.json;
+        const bool bumped = j.contains("bump") &&
+                            !(j["bump"].is_object() && text(j["bump"], "source", "") == "none");
+        const bool reflects =
+            j.contains("reflectance") && j["reflectance"].is_number() && j["reflectance"] > 0;
+        // A displaced surface is left out too: its shading follows the displaced normal.
+        if (!bumped && !reflects && !j.contains("displacement")) out.push_back(t);
+    }
+    return out;
+}
+
+std::vector<KnobPoint> shadingPoints(const SceneSource& s) {
+    std::vector<KnobPoint> out;
+    const auto targets = gouraudCapableMaterials(s);
+    if (targets.empty()) return out;
+    out.push_back(point("gouraud", 0, setOnAll(targets, "shading", "gouraud")));
+    out.push_back(point("phong", 1, setOnAll(targets, "shading", "phong")));
+    return out;
+}
+
+std::vector<std::string> shadingTruth(const SceneSource& s) {
+    return setOnAll(gouraudCapableMaterials(s), "shading", "phong");
+}
+
+// The environment cube's face size, where the scene has an "environment.cube" object and some
+// material reflects (only then is the cube built: core/scene.h, sceneReflects).
+bool sceneHasReflectingCube(const SceneSource& s) {
+    const json& doc = s.document;
+    if (!doc.contains("environment") || !doc["environment"].is_object() ||
+        !doc["environment"].contains("cube") || !doc["environment"]["cube"].is_object())
+        return false;
+    for (const MaterialTarget& t : usedMaterials(s, {})) {
+        const json& j = *t.json;
+        if (j.contains("reflectance") && j["reflectance"].is_number() && j["reflectance"] > 0)
+            return true;
+    }
+    return false;
+}
+
+std::vector<KnobPoint> cubeSizePoints(const SceneSource& s) {
+    std::vector<KnobPoint> out;
+    if (!sceneHasReflectingCube(s)) return out;
+    for (int size : {32, 64, 128, 256, 512})
+        out.push_back(point(std::to_string(size) + "^2 faces", size,
+                            {"environment.cube.size=" + std::to_string(size)}));
+    return out;
+}
+
+// The "displacement" objects the tessellation level acts on: "objects.I.displacement" of every
+// object that has one, and "KEY.displacement" of every used material that has one (the lead's
+// assets/scenes/displacement.json puts it in the material).
+std::vector<std::string> displacementTargets(const SceneSource& s) {
+    std::vector<std::string> out;
+    const json& doc = s.document;
+    if (!doc.contains("objects") || !doc["objects"].is_array()) return out;
+    for (size_t i = 0; i < doc["objects"].size(); ++i) {
+        const json& o = doc["objects"][i];
+        if (o.is_object() && o.contains("displacement") && o["displacement"].is_object())
+            out.push_back("objects." + std::to_string(i) + ".displacement");
+    }
+    for (const MaterialTarget& t : usedMaterials(s, {}))
+        if (t.json->contains("displacement") && (*t.json)["displacement"].is_object())
+            out.push_back(t.key + ".displacement");
+    return out;
+}
+
+std::vector<KnobPoint> tessellationPoints(const SceneSource& s) {
+    std::vector<KnobPoint> out;
+    const auto targets = displacementTargets(s);
+    if (targets.empty()) return out;
+    for (int level : {1, 4, 16, 64}) {
+        std::vector<std::string> o;
+        for (const std::string& key : targets) o.push_back(key + ".level=" + std::to_string(level));
+        out.push_back(point("level " + std::to_string(level), level, o));
     }
     return out;
 }
@@ -364,7 +486,7 @@ json vec3At(const json& j, const char* key, const json& fallback) {
 std::vector<KnobPoint> stripesDistancePoints(const SceneSource& s) {
     std::vector<KnobPoint> out;
     const json& doc = s.document;
-    if (usedMaterials(s, {"stripes"}).empty() || !doc.contains("camera") ||
+    if (patterned(s, "stripes").empty() || !doc.contains("camera") ||
         !doc["camera"].contains("position"))
         return out;
     const json zero = json::array({0.0, 0.0, 0.0});
@@ -406,9 +528,10 @@ const std::vector<Knob>& allKnobs() {
         {"filter", "texture filter: nearest, bilinear, trilinear (image and volume materials)",
          Truth::Fixed, filterPoints, textureTruth},
         {"anisotropy",
-         "anisotropic filtering 2x-16x over trilinear (mipmapped images; measured at "
-         "1/4 of the size per axis: lavapipe is very slow at it)",
-         Truth::Fixed, anisotropyPoints, textureTruth, 4},
+         "anisotropic filtering 16x against isotropic trilinear (mipmapped images; measured at "
+         "1/8 of the size per axis and without 2x-8x: one frame of filtering.json takes 7 s at "
+         "40x22 on lavapipe, which gives the same picture at 2x to 16x)",
+         Truth::Fixed, anisotropyPoints, textureTruth, 8},
         {"lod bias", "LOD bias -1 to 1 (mipmapped images)", Truth::Fixed, lodBiasPoints,
          textureTruth},
         {"lookup",
@@ -421,17 +544,31 @@ const std::vector<Knob>& allKnobs() {
         {"weight", "Hermite vs quintic noise weights", Truth::Own, weightPoints},
         {"bake", "per-fragment noise vs baked into a 3D texture of 32^3 to 128^3", Truth::Fixed,
          bakePoints, noiseTruth},
-        {"stripes antialias", "stripes point-sampled vs box-filtered over the footprint",
+        {"stripes antialias",
+         "stripes point-sampled vs box-filtered over the footprint (two-colour stripes)",
          Truth::Fixed, stripesAntialiasPoints, stripesTruth},
-        {"tiles antialias", "tiles point-sampled vs box-filtered over the footprint", Truth::Fixed,
-         tilesAntialiasPoints, tilesTruth},
-        {"sphere mesh", "sphere rings x segments, 8 x 16 to 128 x 256", Truth::Finest,
-         spherePoints},
+        {"tiles antialias", "tiles point-sampled vs box-filtered over the footprint (two colours)",
+         Truth::Fixed, tilesAntialiasPoints, tilesTruth},
+        {"sphere mesh",
+         "sphere rings x segments, 8 x 16 to 128 x 256 (spheres that are not displaced)",
+         Truth::Finest, spherePoints},
+        {"shading",
+         "Gouraud (per-vertex lighting) vs Phong (per-fragment, the truth); materials without "
+         "bump, reflection or displacement",
+         Truth::Fixed, shadingPoints, shadingTruth},
+        {"cube size",
+         "environment cube faces of 32^2 to 512^2 texels (reflecting scenes with "
+         "environment.cube); truth: the reference's own 512^2 cube",
+         Truth::Finest, cubeSizePoints},
+        {"tessellation",
+         "displacement tessellation level 1, 4, 16, 64 (objects or materials with a "
+         "displacement)",
+         Truth::Finest, tessellationPoints},
         {"noise distance", "noise offset 1 to 1e7 from the origin, rebased vs naive (float32)",
          Truth::SameSamples, noiseDistancePoints},
         {"stripes distance",
          "the scene moved 1 to 1e7 from the origin, camera-relative vs the stripes' point in "
-         "float32 world space",
+         "float32 world space (two-colour stripes)",
          Truth::SameSamples, stripesDistancePoints},
     };
     return table;

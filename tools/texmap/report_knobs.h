@@ -67,7 +67,7 @@ const Knob* findKnob(const std::string& name);
 std::vector<std::string> fixedTruthOverrides(const SceneSource& scene);
 
 // Targets the knobs use (the --set key prefixes of what a knob turns).
-// Materials used by some object whose kind is in `kinds`: "materials.NAME" or
+// Materials used by some object whose kind is in `kinds` (empty: every kind): "materials.NAME" or
 // "objects.I.material", with their JSON.
 struct MaterialTarget {
     std::string key;

@@ -78,7 +78,12 @@ Result<std::vector<PlannedPoint>> planReport(const PlanOptions& options) {
                 planned.width = std::max(1, options.width / knob.sizeDivisor);
                 planned.height = std::max(1, options.height / knob.sizeDivisor);
                 planned.truth = truthFor(scene, knob, p, all, planned.width, planned.height);
-                planned.convergence = planned.truth.samplesPerAxis == kTruthSamplesPerAxis;
+                // The convergence of the scene's own truth (the Fixed knobs' truth, the one the
+                // plots draw): a Finest or Own truth differs from it only in the knob's setting,
+                // and its k = 4 twin would cost as much as the truth (a minute for the finest
+                // tessellation) to say nearly the same.
+                planned.convergence = knob.truth == Truth::Fixed &&
+                                      planned.truth.samplesPerAxis == kTruthSamplesPerAxis;
                 plan.push_back(std::move(planned));
             }
         }

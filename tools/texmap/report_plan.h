@@ -25,7 +25,7 @@ struct PlannedPoint {
     KnobPoint point;
     int width = 0, height = 0;
     ReferenceRequest truth;
-    bool convergence = false;  // the truth is k = 8: its k = 4 twin shows the convergence
+    bool convergence = false;  // a Fixed knob's k = 8 truth: its k = 4 twin shows the convergence
 };
 
 // A reference request as a string that identifies it (equal requests, equal ids).

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "core/scene.h"
@@ -108,7 +109,13 @@ std::vector<std::string> sceneFiles(const Scene& scene) {
 }
 
 Status writeCached(const fs::path& path, const Frame& frame) {
-    const fs::path temporary = path.string() + ".tmp";
+    // A temporary name of this writer's own: shards of a job array that share the cache may
+    // render the same reference at once, and a shared name would interleave their bytes or
+    // let one rename the other's file away. The rename itself is atomic, and either copy is the
+    // same picture.
+    std::random_device random;
+    const fs::path temporary =
+        path.string() + "." + std::to_string(random()) + std::to_string(random()) + ".tmp";
     {
         std::ofstream out(temporary, std::ios::binary);
         const int32_t size[2] = {frame.width, frame.height};
