@@ -233,6 +233,21 @@ TEST_F(DisplacementGpu, ReloadIntoAndOutOfTessellationMatchesFreshRenderers) {
     EXPECT_EQ(c->rgba, d->rgba);
 }
 
+// One device, the scenes one after another (as `texmap bench report` sweeps them): the
+// tessellated pipeline of displacement.json after degenerate.json's, then every example scene.
+TEST_F(DisplacementGpu, TessellatedPipelineAfterOtherScenesOnOneDevice) {
+    for (const char* file :
+         {"degenerate.json", "displacement.json", "boxtextured.json", "displacement.json"}) {
+        SCOPED_TRACE(file);
+        auto scene = loadScene(scenePath(file));
+        ASSERT_TRUE(scene) << scene.error().message;
+        auto renderer = Renderer::create(ctx(), compiler(), *scene);
+        ASSERT_TRUE(renderer) << renderer.error().message;
+        auto frame = captureFrame(**renderer, {64, 36, 1});
+        ASSERT_TRUE(frame) << frame.error().message;
+    }
+}
+
 // `texmap explain` reports the refined surface: per displaced material and mesh, its vertices and
 // triangles, and the memory the compute refinement keeps (the tessellator's are never stored).
 TEST(DisplacementCli, ExplainReportsRefinedCountsAndMemory) {
