@@ -161,8 +161,8 @@ struct NoiseTablesGpu {
 // One vertex of a compute-refined mesh (core/displacement.h, RefinedVertex): the weights of
 // three base vertices.
 struct DisplaceSource {
-    uvec4 base;     // xyz the base vertex indices
-    vec4 weights;   // xyz their barycentric weights
+    uvec4 base;    // xyz the base vertex indices
+    vec4 weights;  // xyz their barycentric weights
 };
 
 // Per draw, as push constants: 128 bytes, the minimum maxPushConstantsSize every device has.
