@@ -9,7 +9,6 @@
 #include "../resources.h"
 #include "core/displacement.h"
 #include "core/scene_meshes.h"
-#include "core/tangents.h"
 
 namespace texmap {
 
@@ -37,7 +36,6 @@ struct RefinePipeline {
 
 class DisplacementFeature final : public RenderFeature {
   public:
-    const Scene* scene = nullptr;
     DisplacedMeshes published;
     std::vector<Refinement> refinements;
     std::vector<MaterialBinding> heightMaps;  // the materials' bump textures (height source)
@@ -55,16 +53,6 @@ class DisplacementFeature final : public RenderFeature {
     Status buildLayout(FeatureContext& fc, const SetDesc& frameSet);
 };
 
-// The base mesh's vertices as the pass reads them (gpu::Vertex, 12 floats), whatever the meshes
-// feature drew (a soup's buffer has another order).
-std::vector<gpu::Vertex> baseVertices(const Mesh& mesh) {
-    const std::vector<glm::vec4> tangents = meshTangents(mesh);  // core/tangents.h
-    std::vector<gpu::Vertex> out(mesh.positions.size());
-    for (size_t i = 0; i < out.size(); ++i)
-        out[i] = {mesh.positions[i], mesh.normals[i], mesh.uvs[i], tangents[i]};
-    return out;
-}
-
 Result<Refinement> refine(FeatureContext& fc, size_t material, const Mesh& mesh, GpuMesh& refined) {
     const uint32_t level =
         displacementLevel(fc.scene.materials[material].surface.displacement.level);
@@ -80,7 +68,9 @@ Result<Refinement> refine(FeatureContext& fc, size_t material, const Mesh& mesh,
         sources[i].base = glm::uvec4(topology.vertices[i].base, 0u);
         sources[i].weights = glm::vec4(glm::vec3(topology.vertices[i].weights), 0.0f);
     }
-    const std::vector<gpu::Vertex> base = baseVertices(mesh);
+    // The base mesh's indexed vertices, as the pass reads them (12 floats each), whatever the
+    // meshes feature drew (a soup's buffer has another order).
+    const std::vector<gpu::Vertex> base = meshVertices(mesh);
     Refinement r;
     r.material = material;
     r.mesh = &mesh;
@@ -203,7 +193,6 @@ void DisplacementFeature::recordPreparation(VkCommandBuffer cmd, VkDescriptorSet
 
 Result<std::unique_ptr<RenderFeature>> createDisplacement(FeatureContext& fc) {
     auto feature = std::make_unique<DisplacementFeature>();
-    feature->scene = &fc.scene;
     for (const MaterialBinding& b : fc.materialBindings)
         if (b.desc.binding == gpu::kBindingBumpTexture) feature->heightMaps.push_back(b);
     for (const SceneObject& o : fc.scene.objects) {

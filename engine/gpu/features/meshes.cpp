@@ -30,6 +30,18 @@ Result<Buffer> vertexBuffer(Context& ctx, const std::vector<gpu::Vertex>& vertic
     return buffer;
 }
 
+}  // namespace
+
+std::vector<gpu::Vertex> meshVertices(const Mesh& mesh) {
+    std::vector<gpu::Vertex> vertices(mesh.positions.size());
+    const std::vector<glm::vec4> tangents = meshTangents(mesh);  // core/tangents.h
+    for (size_t i = 0; i < vertices.size(); ++i)
+        vertices[i] = {mesh.positions[i], mesh.normals[i], mesh.uvs[i], tangents[i]};
+    return vertices;
+}
+
+namespace {
+
 std::vector<gpu::Vertex> expand(const Mesh& mesh, const std::vector<uint32_t>& indices) {
     std::vector<gpu::Vertex> vertices(indices.size());
     const std::vector<glm::vec4> tangents = meshTangents(mesh);  // core/tangents.h
@@ -93,10 +105,7 @@ void applyVertexDefects(std::vector<gpu::Vertex>& vertices, const glm::dmat4& mo
 
 Result<GpuMesh> uploadIndexed(Context& ctx, const Mesh& mesh, const glm::dmat4& model,
                               const DefectSet& defects) {
-    std::vector<gpu::Vertex> vertices(mesh.positions.size());
-    const std::vector<glm::vec4> tangents = meshTangents(mesh);  // core/tangents.h
-    for (size_t i = 0; i < vertices.size(); ++i)
-        vertices[i] = {mesh.positions[i], mesh.normals[i], mesh.uvs[i], tangents[i]};
+    std::vector<gpu::Vertex> vertices = meshVertices(mesh);
     applyVertexDefects(vertices, model, defects);
     const std::vector<uint32_t> indices = drawnIndices(mesh, defects);
     GpuMesh out;

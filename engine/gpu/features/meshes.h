@@ -26,6 +26,10 @@ struct GpuMeshes {
     const GpuMesh& at(const Mesh* mesh) const { return meshes.at(mesh); }
 };
 
+// The indexed mesh's vertices as uploaded: vertex i = the mesh's vertex i, with its tangent
+// (core/tangents.h's meshTangents).
+std::vector<gpu::Vertex> meshVertices(const Mesh& mesh);
+
 // The soup's vertices of `mesh` in draw order: vertex 3t + k = vertex indices[3t + k].
 std::vector<gpu::Vertex> soupVertices(const Mesh& mesh);
 

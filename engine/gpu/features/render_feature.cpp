@@ -31,10 +31,6 @@ std::vector<ComputeBand> computeBands(VkExtent2D extent) {
     return bands;
 }
 
-}  // namespace texmap
-
-namespace texmap {
-
 VkShaderStageFlags passStagesFor(const Scene& scene, const RendererOptions& options) {
     if (options.path != RenderPath::Raster) return kAllPassStages;
     for (const SceneObject& o : scene.objects)

@@ -47,7 +47,7 @@ class SurfacesFeature final : public RenderFeature {
     std::vector<SurfaceGroup> groups;
     std::vector<int> groupOf;  // per material; -1 unused
     // Per object: its mesh is closed and faces out (core/closed_mesh.h) and nothing moves its
-    // surface (displacement), so its back faces may be culled where cullBackFaces allows; and
+    // surface (displacement), so its back faces may be culled where cullMode allows; and
     // its mesh's box (object space). With the cull-every-mesh defect, every object.
     std::vector<bool> cullable;
     std::vector<MeshBox> boxes;
