@@ -141,7 +141,16 @@ INSTANTIATE_TEST_SUITE_P(
                      600,  // [1224]
                      -1,
                      0,
-                     "DisplaceFaceNormal"}),
+                     "DisplaceFaceNormal"},
+        // The lighting loop's bound is a specialization constant (common/lighting.glsl):
+        // built for one light, phong.json's spheres lose the other three lights' terms.
+        SabotageCase{"light-constants-first-only",
+                     "phong.json",
+                     {},
+                     6000,  // [12686]
+                     -1,
+                     0,
+                     "LightConstantsFirstOnly"}),
     [](const auto& param) { return std::string(param.param.label); });
 
 }  // namespace

@@ -56,6 +56,9 @@ const std::vector<DefectInfo>& allDefects() {
         {"cull-every-mesh", "",
          "the surface pass culls back faces on every mesh, closed or not and wherever the "
          "camera is (an open mesh's far side and a closed mesh seen from inside vanish)"},
+        {"light-constants-first-only", "",
+         "the surface pipelines are built for at most one light (specialization constant 2 of "
+         "common/lighting.glsl), so the scene's other lights are left out"},
         {"reflect-geometric-normal", "TEXMAP_DEFECT_REFLECT_GEOMETRIC_NORMAL",
          "environment mapping reflects about the triangle's geometric normal instead of the "
          "(bumped, interpolated) shading normal"},

@@ -31,10 +31,23 @@ struct SurfaceGroup {
     std::string kind;
     uint32_t variant = 0;
     uint32_t shading = 0;  // specialization constant 1 (core/surface_options.h, shadingVariant)
+    // Specialization constants 0-3 of every stage (common/lighting.glsl for 2 and 3).
+    SpecializationValues constants(const Scene& scene, bool firstLightOnly) const;
     std::vector<BindingDesc> materialBindings;  // set 1; empty: the pipeline has no set 1
     PassLayout layout;
     UniquePipeline pipeline;
 };
+
+// The variant, the shading, the scene's light count and its point lights (bit i for light i):
+// the lighting loop's bound and each light's kind, known when the pipeline is built. With the
+// light-constants-first-only defect, the count is at most 1.
+SpecializationValues SurfaceGroup::constants(const Scene& scene, bool firstLightOnly) const {
+    uint32_t count = uint32_t(scene.lights.size()), pointLights = 0;
+    if (firstLightOnly) count = std::min(count, 1u);
+    for (uint32_t i = 0; i < count; ++i)
+        if (scene.lights[i].kind == LightKind::Point) pointLights |= 1u << i;
+    return {variant, shading, count, pointLights};
+}
 
 class SurfacesFeature final : public RenderFeature {
   public:
@@ -52,6 +65,7 @@ class SurfacesFeature final : public RenderFeature {
     std::vector<bool> cullable;
     std::vector<MeshBox> boxes;
     bool cullAll = false;
+    bool firstLightOnly = false;                // the light-constants-first-only defect
     std::vector<VkDescriptorSet> materialSets;  // per material; null when it has none
     std::vector<MaterialBinding> bindings;
 
@@ -157,9 +171,8 @@ Status SurfacesFeature::addTessellationStages(FeatureContext& fc, const SurfaceG
     desc.stages[0] = {VK_SHADER_STAGE_VERTEX_BIT, &tessellationSpirv[n - 3], {}};
     desc.stages.push_back(
         {VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, &tessellationSpirv[n - 2], {}});
-    desc.stages.push_back({VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT,
-                           &tessellationSpirv[n - 1],
-                           {g.variant, g.shading}});
+    desc.stages.push_back({VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, &tessellationSpirv[n - 1],
+                           g.constants(fc.scene, firstLightOnly)});
     desc.topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
     desc.patchControlPoints = 3;
     return Ok{};
@@ -182,8 +195,9 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
     GraphicsPipelineDesc desc;
     desc.label = "surface/" + g.kind +
                  (g.shading & gpu::kShadingTessellated ? std::string(" (tessellated)") : "");
-    desc.stages = {{VK_SHADER_STAGE_VERTEX_BIT, &vertex, {g.variant, g.shading}},
-                   {VK_SHADER_STAGE_FRAGMENT_BIT, &fragment, {g.variant, g.shading}}};
+    desc.stages = {
+        {VK_SHADER_STAGE_VERTEX_BIT, &vertex, g.constants(fc.scene, firstLightOnly)},
+        {VK_SHADER_STAGE_FRAGMENT_BIT, &fragment, g.constants(fc.scene, firstLightOnly)}};
     desc.layout = g.layout.pipelineLayout();
     desc.colorFormat = fc.options.colorFormat;
     desc.depthFormat = fc.options.depthFormat;
@@ -203,7 +217,8 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
         g.pipeline.serial(), "variant " + kind->variantName(g.variant) + ", " +
                                  shadingVariantName(g.shading) + " (specialization constants 0 = " +
                                  std::to_string(g.variant) + ", 1 = " + std::to_string(g.shading) +
-                                 ")" + (fc.options.wireframe ? ", wireframe" : ""));
+                                 ", 2 = " + std::to_string(fc.scene.lights.size()) + " lights)" +
+                                 (fc.options.wireframe ? ", wireframe" : ""));
     return Ok{};
 }
 
@@ -348,6 +363,7 @@ Result<std::unique_ptr<RenderFeature>> createSurfaces(FeatureContext& fc) {
         feature->boxes.push_back(meshBox(*o.mesh));
     }
     feature->cullAll = hasDefect(fc.options.defects, "cull-every-mesh");
+    feature->firstLightOnly = hasDefect(fc.options.defects, "light-constants-first-only");
     return std::unique_ptr<RenderFeature>(std::move(feature));
 }
 
