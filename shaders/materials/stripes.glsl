@@ -2,6 +2,7 @@
 //   colorA = color0, colorB = color1, vectorA.xyz = unit axis, vectorA.w = width,
 //   integers.x = 1: box-filtered over the footprint ("antialias": true);
 //   hard (MATERIAL_VARIANT == kStripesHard): t = sin(pi s / w) > 0 ? 1 : 0, else t = (1 + sin(pi s / w)) / 2.
+// Both colours equal (MATERIAL_VARIANT == kStripesUniform): that colour, the pattern left out.
 // The phase is reduced in whole periods before sin: q = fract(s / (2 w)), and
 // sin(pi s / w) = sin(2 pi q) = -sin(2 pi (q - 1/2)), an argument in [-pi, pi) where the Vulkan spec
 // bounds sin's error by 2^-11; the hard test sin(2 pi q) > 0 <=> 0 < q < 1/2 needs no sin at all.
@@ -12,6 +13,7 @@
 #include "../common/box_filter.glsl"
 
 ShadingSample materialShade(MaterialParams m, SurfacePoint s) {
+    if (MATERIAL_VARIANT == kStripesUniform) return shadingSample(m.colorA.rgb, s);
     float width = max(m.vectorA.w, 1e-30);  // width -> 0 would give inf * 0 = NaN
 #ifdef TEXMAP_DEFECT_STRIPES_WIDTH_101
     width *= 1.01;  // sabotage (core/defects.h)

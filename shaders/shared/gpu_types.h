@@ -21,6 +21,7 @@ TEXMAP_CONST kMaxLights = 8u;
 // Specialization constant 0 of the surface shader for stripes (materials/stripes.glsl).
 TEXMAP_CONST kStripesSmooth = 0u;
 TEXMAP_CONST kStripesHard = 1u;
+TEXMAP_CONST kStripesUniform = 2u;  // both colours equal: the pattern is left out
 
 // Specialization constant 1 of the surface pipeline: the shading variant, a bit mask
 // (engine/core/surface_options.h has the formulas).

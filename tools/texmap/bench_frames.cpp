@@ -1,5 +1,7 @@
 #include "bench_frames.h"
 
+#include "bench_rows.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,42 +26,6 @@ constexpr int kWarmUpFrames = 10;  // lavapipe compiles each shader at its first
 constexpr double kDefaultGlmark2Seconds = 2.0;
 // The same software rasterizer threads for both programs (README, "Performance notes").
 constexpr const char* kDefaultLpThreads = "2";
-
-// One row: a texmap scene (with overrides) and the glmark2 benchmark drawing the same thing.
-struct Row {
-    const char* name;
-    const char* file;  // in assets/scenes/bench/
-    std::vector<std::string> overrides;
-    const char* glmark2;  // -b argument, without the duration
-};
-
-std::vector<Row> rows() {
-    const std::string gouraud =
-        "materials.shaded={\"kind\": \"stripes\", \"width\": 1, \"colors\": [\"#0000ff\", "
-        "\"#0000ff\"], \"shading\": \"gouraud\"}";
-    const std::string pointLight =
-        "lights.0={\"type\": \"point\", \"position\": [20, 20, 13.732], \"intensity\": 800}";
-    const std::string height =
-        "materials.bumped.bump={\"source\": \"height\", \"file\": "
-        "\"../../textures/bump_domes_height.png\", \"strength\": 0.04}";
-    return {
-        {"texture nearest",
-         "cube_texture.json",
-         {"materials.crate.filter=nearest", "materials.crate.mipmaps=false"},
-         "texture:texture-filter=nearest"},
-        {"texture linear",
-         "cube_texture.json",
-         {"materials.crate.filter=bilinear", "materials.crate.mipmaps=false"},
-         "texture:texture-filter=linear"},
-        {"texture mipmap", "cube_texture.json", {}, "texture:texture-filter=mipmap"},
-        {"bump normal map", "cube_bump.json", {}, "bump:bump-render=normals"},
-        {"bump height map", "cube_bump.json", {height}, "bump:bump-render=height"},
-        {"shading gouraud", "sphere_shading.json", {gouraud}, "shading:shading=gouraud"},
-        {"shading phong", "sphere_shading.json", {pointLight}, "shading:shading=phong"},
-        {"shading blinn-phong-inf", "sphere_shading.json", {}, "shading:shading=blinn-phong-inf"},
-        {"empty (clear only)", "empty.json", {}, "clear"},
-    };
-}
 
 struct Settings {
     int width = 800, height = 600;
@@ -253,7 +219,7 @@ void printLegend(const std::vector<Row>& all) {
 Status runTable(Context& ctx, ShaderCompiler& compiler, const Settings& s) {
     Glmark2 g = findGlmark2(s);
     printHeader(s, g);
-    const std::vector<Row> all = rows();
+    const std::vector<Row> all = benchRows();
     for (const Row& row : all) {
         if (std::string(row.name).find(s.only) == std::string::npos) continue;
         TEXMAP_TRY_ASSIGN(RowTimes t, timeRow(ctx, compiler, row, s));

@@ -99,12 +99,17 @@ gpu::MaterialParams StripesKind::pack(const MaterialDesc& m, const PackInputs& i
     return p;
 }
 
+// Equal colours (as packed: float32, which the shader sees) make (1 - t) c + t c = c for every t,
+// so no pattern is evaluated.
 uint32_t StripesKind::variant(const MaterialDesc& m) const {
+    if (glm::vec3(m.vector("color0")) == glm::vec3(m.vector("color1"))) return kUniform;
     return m.option("blend") == "hard" ? kHard : kSmooth;
 }
 
 std::string StripesKind::variantName(uint32_t variant) const {
-    return variant == kHard ? "hard" : "smooth";
+    return variant == kUniform ? "uniform (both colours equal)"
+           : variant == kHard  ? "hard"
+                               : "smooth";
 }
 
 }  // namespace texmap
