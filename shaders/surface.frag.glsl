@@ -5,6 +5,7 @@
 // normal), which lighting uses.
 
 #include "common/bindings.glsl"
+#include "common/drawn_material.glsl"
 #include "common/lighting.glsl"
 #include "common/surface_point.glsl"
 
@@ -55,7 +56,7 @@ void main() {
         s.tangent = f.tangent;
         s.bitangent = f.bitangent;
     }
-    MaterialParams m = materials[object.indices.x];
+    MaterialParams m = drawnMaterial;
     ShadingSample shading = materialShade(m, s);
     // The bump changes the shading normal the material returned, and nothing else.
     if (bump != kBumpNone)

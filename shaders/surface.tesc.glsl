@@ -5,6 +5,7 @@
 // (NaN to 1): the spec discards a patch whose outer level is <= 0 or NaN, which would leave a
 // hole, and a level above maxTessellationGenerationLevel is clamped by the tessellator anyway.
 #include "common/bindings.glsl"
+#include "common/drawn_material.glsl"
 
 layout(vertices = 3) out;
 
@@ -26,7 +27,7 @@ void main() {
     outUv[gl_InvocationID] = inUv[gl_InvocationID];
     outTangent[gl_InvocationID] = inTangent[gl_InvocationID];
     if (gl_InvocationID == 0) {
-        float requested = materials[object.indices.x].surfaceDisplace.y;
+        float requested = drawnMaterial.surfaceDisplace.y;
         float level = requested > 1.0 ? min(ceil(requested), kMaxDisplacementLevel) : 1.0;
         gl_TessLevelOuter[0] = level;
         gl_TessLevelOuter[1] = level;

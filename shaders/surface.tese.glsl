@@ -4,6 +4,7 @@
 // moved by the height field (common/displacement.glsl), and leaves with the outputs the vertex
 // stage gives an undisplaced mesh (common/surface_vertex.glsl).
 #include "common/bindings.glsl"
+#include "common/drawn_material.glsl"
 
 layout(constant_id = 0) const uint MATERIAL_VARIANT = 0u;
 layout(constant_id = 1) const uint SHADING_VARIANT = 0u;
@@ -22,7 +23,7 @@ layout(location = 3) in vec4 inTangent[];
 
 void main() {
     DisplacedVertex v = displacedVertex(
-        materials[object.indices.x], SHADING_VARIANT, gl_TessCoord, inPosition[0], inPosition[1],
+        drawnMaterial, SHADING_VARIANT, gl_TessCoord, inPosition[0], inPosition[1],
         inPosition[2], inNormal[0], inNormal[1], inNormal[2], inUv[0], inUv[1], inUv[2],
         inTangent[0], inTangent[1], inTangent[2]);
     emitSurfaceVertex(v.position, v.normal, v.uv, v.tangent, SHADING_VARIANT);

@@ -81,12 +81,20 @@ double seamMedianDeviation(const test::SceneComparison& c, int* seamPixels) {
 
 class Globe : public test::GpuTest {};
 
+// An odd width: the seam (the image's centre line, x = width / 2) then runs through the middle of
+// a column of 2x2 quads, where a finite difference of u sees it jump from 1 to 0. At an even width
+// it runs along quad borders, and the naive derivative never straddles it (on lavapipe the
+// sabotage failed there only while the surface pass read the material from a storage buffer: with
+// it, lavapipe's finite differences of the mapped u were wrong along every triangle edge, not at
+// the seam, as if its loads gave other values in a quad's helper lanes).
+constexpr int kSeamWidth = 321, kSeamHeight = 180;
+
 TEST_F(Globe, NoSeamWhereUWrapsWithMipmaps) {
     CheckerFile checker;
     auto scene = parseScene(checkerGlobe(checker.path(), R"({"position": [0, 0, 3.2], "fov": 40})"),
                             "seam.json");
     ASSERT_TRUE(scene) << scene.error().message;
-    auto good = test::compareWithReference(ctx(), compiler(), *scene, 320, 180, 1);
+    auto good = test::compareWithReference(ctx(), compiler(), *scene, kSeamWidth, kSeamHeight, 1);
     ASSERT_TRUE(good) << good.error().message;
     EXPECT_EQ(good->stats.failing, 0u) << formatStats(good->stats, CompareOptions{});
     int seamPixels = 0;
@@ -98,7 +106,8 @@ TEST_F(Globe, NoSeamWhereUWrapsWithMipmaps) {
     // along the seam, which both checks catch.
     RendererOptions naive;
     naive.defects = {"seam-raw-derivative"};
-    auto bad = test::compareWithReference(ctx(), compiler(), *scene, 320, 180, 1, naive);
+    auto bad =
+        test::compareWithReference(ctx(), compiler(), *scene, kSeamWidth, kSeamHeight, 1, naive);
     ASSERT_TRUE(bad) << bad.error().message;
     const double badDeviation = seamMedianDeviation(*bad, &seamPixels);
     std::printf("seam: median deviation %.4f, with the naive derivative %.4f (%zu failing)\n",

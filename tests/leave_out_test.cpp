@@ -63,20 +63,24 @@ const char* kStripesOnly = R"({
 
 TEST_F(LeaveOut, StripesOnlySceneCreatesExactlyItsMeshesOnePipelineAndTheTarget) {
     const auto objects = build(kStripesOnly);
-    // Two meshes, the materials and frame uniforms; one pipeline shared by both objects (same
-    // kind and variant) and nothing for the unused tiles material; no texture, sampler, noise
-    // table or compute pass; the capture's colour and depth targets and read-back buffer.
+    // Two meshes, the materials (and their uniform slots with the surface pipeline's set 1 for
+    // them) and frame uniforms; one pipeline shared by both objects (same kind and variant) and
+    // nothing for the unused tiles material; no texture, sampler, noise table or compute pass;
+    // the capture's colour and depth targets and read-back buffer.
     const std::vector<std::string> expected = {
         "buffer: frame uniforms",
         "buffer: indices of cube",
         "buffer: indices of sphere(rings=32,segments=64)",
+        "buffer: material uniforms",
         "buffer: materials",
         "buffer: read-back buffer",
         "buffer: vertices of cube",
         "buffer: vertices of sphere(rings=32,segments=64)",
         "descriptor pool: frame pool",
+        "descriptor pool: surface/stripes pool",
         "descriptor set layout: frame set 0",
         "descriptor set layout: surface/stripes set 0",
+        "descriptor set layout: surface/stripes set 1",
         "image: colour target",
         "image: depth target",
         "pipeline layout: frame",

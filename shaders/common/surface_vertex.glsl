@@ -5,6 +5,7 @@
 #ifndef TEXMAP_SURFACE_VERTEX_GLSL
 #define TEXMAP_SURFACE_VERTEX_GLSL
 
+#include "drawn_material.glsl"
 #include "lighting.glsl"
 
 layout(location = 0) out vec3 outObjectPosition;
@@ -39,7 +40,7 @@ void emitSurfaceVertex(vec3 position, vec3 normal, vec2 uv, vec4 tangent, uint s
         // Gouraud: D and S at the vertex from its own normal and position, interpolated by the
         // rasterizer (perspective-correct, i.e. barycentric on the triangle, as the reference).
         LightingTerms t = lightingTerms(normalize(outViewNormal), view.xyz, normalize(-view.xyz),
-                                        materials[object.indices.x].surfaceSpecular,
+                                        drawnMaterial.surfaceSpecular,
                                         (shading & kShadingBlinnPhong) != 0u);
         outDiffuse = t.diffuse;
         outSpecular = t.specular;

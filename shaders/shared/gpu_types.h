@@ -63,6 +63,9 @@ TEXMAP_CONST kBindingMaterialTexture = 0u;
 TEXMAP_CONST kBindingBakedField = kBindingMaterialTexture;
 // Set 1: a bump source's texture (a vector map or a height map), whatever the kind.
 TEXMAP_CONST kBindingBumpTexture = 1u;
+// Set 1 of the surface pipelines: the drawn object's MaterialParams as a uniform buffer (one range
+// of the surfaces feature's buffer per material; common/drawn_material.glsl).
+TEXMAP_CONST kBindingMaterialUniform = 5u;
 // Set 1 of the compute refinement (shaders/displace_refine.comp.glsl), beside the height map at
 // kBindingBumpTexture: the base mesh's vertices, the refined vertices' sources (DisplaceSource)
 // and the refined vertices it writes (both vertex arrays as 12 floats per gpu::Vertex).

@@ -33,7 +33,8 @@ struct SurfaceGroup {
     uint32_t shading = 0;  // specialization constant 1 (core/surface_options.h, shadingVariant)
     // Specialization constants 0-3 of every stage (common/lighting.glsl for 2 and 3).
     SpecializationValues constants(const Scene& scene, bool firstLightOnly) const;
-    std::vector<BindingDesc> materialBindings;  // set 1; empty: the pipeline has no set 1
+    // Set 1: the material's uniform buffer (kBindingMaterialUniform), then its textures.
+    std::vector<BindingDesc> materialBindings;
     PassLayout layout;
     UniquePipeline pipeline;
 };
@@ -56,7 +57,9 @@ class SurfacesFeature final : public RenderFeature {
     const DisplacedMeshes* displaced =
         nullptr;  // compute-refined meshes, drawn in the base's place
     VkShaderStageFlags stages = kAllPassStages;  // FeatureContext::passStages
-    Buffer materials;
+    Buffer materials;                            // set 0: MaterialParams[] for the compute passes
+    Buffer materialUniforms;  // set 1: one slot per material (common/drawn_material.glsl)
+    VkDeviceSize materialUniformStride = 0;
     std::vector<SurfaceGroup> groups;
     std::vector<int> groupOf;  // per material; -1 unused
     // Per object: its mesh is closed and faces out (core/closed_mesh.h) and nothing moves its
@@ -66,7 +69,7 @@ class SurfacesFeature final : public RenderFeature {
     std::vector<MeshBox> boxes;
     bool cullAll = false;
     bool firstLightOnly = false;                // the light-constants-first-only defect
-    std::vector<VkDescriptorSet> materialSets;  // per material; null when it has none
+    std::vector<VkDescriptorSet> materialSets;  // per material; null where it is not drawn
     std::vector<MaterialBinding> bindings;
 
     std::vector<BindingDesc> frameBindings() const override {
@@ -92,7 +95,7 @@ class SurfacesFeature final : public RenderFeature {
     std::vector<std::vector<uint32_t>> tessellationSpirv;
 };
 
-Result<Buffer> packMaterials(FeatureContext& fc) {
+std::vector<gpu::MaterialParams> packMaterials(FeatureContext& fc) {
     std::vector<gpu::MaterialParams> params;
     for (size_t i = 0; i < fc.scene.materials.size(); ++i) {
         const MaterialDesc& m = fc.scene.materials[i];
@@ -106,6 +109,12 @@ Result<Buffer> packMaterials(FeatureContext& fc) {
         packSurfaceOptions(m.surface, params.back());  // the options every kind has
     }
     if (params.empty()) params.emplace_back();
+    return params;
+}
+
+// The materials storage buffer (set 0, read by index in the compute passes).
+Result<Buffer> createMaterialsBuffer(FeatureContext& fc,
+                                     const std::vector<gpu::MaterialParams>& params) {
     TEXMAP_TRY_ASSIGN(
         Buffer buffer,
         createBufferWithData(fc.ctx, params.data(), params.size() * sizeof(gpu::MaterialParams),
@@ -115,17 +124,35 @@ Result<Buffer> packMaterials(FeatureContext& fc) {
     return buffer;
 }
 
+// The same parameters for the surface pass's uniform buffer (common/drawn_material.glsl): one
+// slot per material, `stride` bytes apart (a multiple of minUniformBufferOffsetAlignment, so that
+// each material's descriptor can start at its slot).
+Result<Buffer> createMaterialUniforms(FeatureContext& fc,
+                                      const std::vector<gpu::MaterialParams>& params,
+                                      VkDeviceSize& stride) {
+    const VkDeviceSize align =
+        std::max<VkDeviceSize>(1, fc.ctx.limits().minUniformBufferOffsetAlignment);
+    stride = (sizeof(gpu::MaterialParams) + align - 1) / align * align;
+    std::vector<uint8_t> bytes(params.size() * stride, 0);
+    for (size_t i = 0; i < params.size(); ++i)
+        std::memcpy(bytes.data() + i * stride, &params[i], sizeof(gpu::MaterialParams));
+    TEXMAP_TRY_ASSIGN(Buffer buffer, createBufferWithData(fc.ctx, bytes.data(), bytes.size(),
+                                                          VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                                          "material uniforms"));
+    fc.ctx.objects().describe(buffer.buffer.serial(), std::to_string(params.size()) +
+                                                          " x MaterialParams, " +
+                                                          std::to_string(stride) + " bytes apart");
+    return buffer;
+}
+
 Status SurfacesFeature::buildLayouts(FeatureContext& fc, const SetDesc& frameSet) {
     SetDesc shared = frameSet;
     shared.capacity = 0;  // set 0 is allocated by the renderer
     for (SurfaceGroup& g : groups) {
-        std::vector<SetDesc> sets = {shared};
-        if (!g.materialBindings.empty()) {
-            uint32_t count = 0;
-            for (size_t i = 0; i < groupOf.size(); ++i)
-                count += groupOf[i] == int(&g - groups.data()) ? 1 : 0;
-            sets.push_back({g.materialBindings, count});
-        }
+        uint32_t count = 0;
+        for (size_t i = 0; i < groupOf.size(); ++i)
+            count += groupOf[i] == int(&g - groups.data()) ? 1 : 0;
+        std::vector<SetDesc> sets = {shared, {g.materialBindings, count}};
         TEXMAP_TRY_ASSIGN(
             g.layout, PassLayout::create(fc.ctx, {"surface/" + g.kind, sets,
                                                   sizeof(gpu::ObjectConstants), fc.passStages}));
@@ -133,8 +160,11 @@ Status SurfacesFeature::buildLayouts(FeatureContext& fc, const SetDesc& frameSet
     DescriptorWriter writer;
     materialSets.assign(scene->materials.size(), VK_NULL_HANDLE);
     for (size_t i = 0; i < groupOf.size(); ++i) {
-        if (groupOf[i] < 0 || groups[size_t(groupOf[i])].materialBindings.empty()) continue;
+        if (groupOf[i] < 0) continue;
         TEXMAP_TRY_ASSIGN(materialSets[i], groups[size_t(groupOf[i])].layout.allocate(1));
+        writer.buffer(materialSets[i], gpu::kBindingMaterialUniform,
+                      VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialUniforms.buffer,
+                      i * materialUniformStride, sizeof(gpu::MaterialParams));
         for (const MaterialBinding& b : bindings)
             if (b.material == i)
                 writer.sampledImage(materialSets[i], b.desc.binding, b.view, b.sampler);
@@ -331,6 +361,8 @@ void groupMaterials(const FeatureContext& fc, SurfacesFeature& f) {
         g.kind = std::get<0>(key);
         g.variant = std::get<1>(key);
         g.shading = std::get<2>(key);
+        g.materialBindings.push_back(
+            {gpu::kBindingMaterialUniform, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fc.passStages});
         for (const MaterialBinding& b : fc.materialBindings)
             if (b.material == materials.front()) g.materialBindings.push_back(b.desc);
         for (size_t i : materials) f.groupOf[i] = int(f.groups.size());
@@ -349,9 +381,14 @@ Result<std::unique_ptr<RenderFeature>> createSurfaces(FeatureContext& fc) {
     feature->displaced = fc.displaced;
     feature->stages = fc.passStages;
     feature->bindings = fc.materialBindings;
-    TEXMAP_TRY_ASSIGN(feature->materials, packMaterials(fc));
+    const std::vector<gpu::MaterialParams> params = packMaterials(fc);
+    TEXMAP_TRY_ASSIGN(feature->materials, createMaterialsBuffer(fc, params));
     // The compute path shares only the materials buffer; it shades in wavefront_shade.h.
-    if (fc.options.path == RenderPath::Raster) groupMaterials(fc, *feature);
+    if (fc.options.path == RenderPath::Raster) {
+        groupMaterials(fc, *feature);
+        TEXMAP_TRY_ASSIGN(feature->materialUniforms,
+                          createMaterialUniforms(fc, params, feature->materialUniformStride));
+    }
     // Which objects may lose their back faces: closed, outward meshes (one check per mesh),
     // filled (a wireframe shows every edge), not displaced.
     std::map<const Mesh*, bool> closed;
