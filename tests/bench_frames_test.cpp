@@ -83,4 +83,13 @@ TEST(BenchFrames, BadTargetIsAUsageError) {
         << run.output;
 }
 
+// --help prints the usage and runs nothing (no device line, no table).
+TEST(BenchFrames, HelpPrintsTheUsageAndRunsNothing) {
+    const auto run = runTexmap("bench frames --help");
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("texmap bench frames"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("device: "), std::string::npos) << run.output;
+    EXPECT_TRUE(rowLines(run.output).empty()) << run.output;
+}
+
 }  // namespace

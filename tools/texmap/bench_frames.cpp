@@ -279,6 +279,11 @@ bool isFramesCommand(const std::string& subcommand) {
 }
 
 int commandBenchFrames(int argc, char** argv) {
+    for (int i = 3; i < argc; ++i)
+        if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
     std::vector<char*> rest;
     auto settings = takeOwnOptions(argc, argv, rest);
     if (!settings) return fail(settings.error().message + "\n" + kUsage, kExitUsage);
