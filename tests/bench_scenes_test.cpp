@@ -40,43 +40,42 @@ TEST_P(BenchScenes, MatchReference) {
 // The texture rows light the cube per vertex, as glmark2's texture benchmark does
 // (light-basic.vert): on a cube, whose faces are flat with one normal per face, under a directional
 // light, that is the picture per-fragment lighting gives, which this checks.
-class BenchScenesShading : public test::GpuTest {};
+class BenchScenesShading : public test::GpuTest {
+  protected:
+    const std::string file_ =
+        std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/bench/cube_texture.json";
+
+    // Pixels over the comparison's threshold between the cube lit per vertex (as in the file)
+    // and per fragment, both with `overrides`.
+    Result<size_t> gouraudAgainstPhong(const std::vector<std::string>& overrides) {
+        std::vector<std::string> perFragment = overrides;
+        perFragment.push_back("materials.crate.shading=phong");
+        Frame frames[2];
+        for (int i = 0; i < 2; ++i) {
+            TEXMAP_TRY_ASSIGN(Scene scene, loadScene(file_, i == 0 ? overrides : perFragment));
+            const ShadingRate expected = i == 0 ? ShadingRate::PerVertex : ShadingRate::PerFragment;
+            if (scene.materials[0].surface.shading != expected)
+                return makeError("the override did not set the shading rate");
+            TEXMAP_TRY_ASSIGN(auto renderer, Renderer::create(ctx(), compiler(), scene));
+            TEXMAP_TRY_ASSIGN(frames[i], captureFrame(*renderer, {320, 240, 1}));
+        }
+        TEXMAP_TRY_ASSIGN(CompareStats stats,
+                          compareFrames(frames[0], frames[1], CompareOptions{}));
+        return stats.failing;
+    }
+};
 
 TEST_F(BenchScenesShading, GouraudCubeIsThePerFragmentCube) {
-    const std::string file =
-        std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/bench/cube_texture.json";
-    auto gouraud = loadScene(file, {});
-    auto phong = loadScene(file, {"materials.crate.shading=phong"});
-    ASSERT_TRUE(gouraud && phong);
-    ASSERT_EQ(gouraud->materials[0].surface.shading, ShadingRate::PerVertex);
-    ASSERT_EQ(phong->materials[0].surface.shading, ShadingRate::PerFragment);
-    auto a = Renderer::create(ctx(), compiler(), *gouraud);
-    auto b = Renderer::create(ctx(), compiler(), *phong);
-    ASSERT_TRUE(a && b);
-    auto fa = captureFrame(**a, {320, 240, 1});
-    auto fb = captureFrame(**b, {320, 240, 1});
-    ASSERT_TRUE(fa && fb);
-    auto stats = compareFrames(*fa, *fb, CompareOptions{});
-    ASSERT_TRUE(stats) << stats.error().message;
-    EXPECT_EQ(stats->failing, 0u) << formatStats(*stats, CompareOptions{});
-
+    auto differing = gouraudAgainstPhong({});
+    ASSERT_TRUE(differing) << differing.error().message;
+    EXPECT_EQ(*differing, 0u);
     // The check can fail: under a point light near the cube, n.L and the falloff vary across
     // each face, and interpolating them from the corners is another picture.
-    const std::string nearLight =
-        "lights.0={\"type\": \"point\", \"position\": [0.5, 0.8, 2.2], \"intensity\": 3}";
-    auto gouraudNear = loadScene(file, {nearLight});
-    auto phongNear = loadScene(file, {nearLight, "materials.crate.shading=phong"});
-    ASSERT_TRUE(gouraudNear && phongNear);
-    auto c = Renderer::create(ctx(), compiler(), *gouraudNear);
-    auto d = Renderer::create(ctx(), compiler(), *phongNear);
-    ASSERT_TRUE(c && d);
-    auto fc = captureFrame(**c, {320, 240, 1});
-    auto fd = captureFrame(**d, {320, 240, 1});
-    ASSERT_TRUE(fc && fd);
-    auto near = compareFrames(*fc, *fd, CompareOptions{});
-    ASSERT_TRUE(near) << near.error().message;
-    std::printf("point light near the cube: %zu pixels differ\n", near->failing);
-    EXPECT_GT(near->failing, 1000u);
+    auto nearLight = gouraudAgainstPhong(
+        {"lights.0={\"type\": \"point\", \"position\": [0.5, 0.8, 2.2], \"intensity\": 3}"});
+    ASSERT_TRUE(nearLight) << nearLight.error().message;
+    std::printf("point light near the cube: %zu pixels differ\n", *nearLight);
+    EXPECT_GT(*nearLight, 1000u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, BenchScenes, ::testing::ValuesIn(cli::benchRows()),
