@@ -42,7 +42,7 @@ void OffscreenTarget::recordBegin(VkCommandBuffer cmd) {
     transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
 }
 
-void OffscreenTarget::recordEnd(VkCommandBuffer cmd, GpuTimer& timer) {
+void OffscreenTarget::recordEnd(VkCommandBuffer cmd, GpuTimer* timer) {
     if (readBack_.buffer) {
         transitionImage(cmd, color_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
         VkBufferImageCopy copy{};
@@ -51,7 +51,7 @@ void OffscreenTarget::recordEnd(VkCommandBuffer cmd, GpuTimer& timer) {
         vkCmdCopyImageToBuffer(cmd, color_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                readBack_.buffer, 1, &copy);
     }
-    timer.mark(cmd, 2);
+    if (timer) timer->mark(cmd, 2);
     if (readBack_.buffer)
         hostReadBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
 }

@@ -21,9 +21,9 @@ class RenderTarget {
     // Before the pass: the colour and depth images become attachments (their contents are
     // cleared, so the old contents are discarded).
     virtual void recordBegin(VkCommandBuffer commands) = 0;
-    // After the pass, between timer marks 1 and 2: e.g. the copy into a read-back buffer, or the
-    // transition for presentation.
-    virtual void recordEnd(VkCommandBuffer commands, GpuTimer& timer) = 0;
+    // After the pass, between timer marks 1 and 2 (`timer` null: the frame is not timed): e.g.
+    // the copy into a read-back buffer, or the transition for presentation.
+    virtual void recordEnd(VkCommandBuffer commands, GpuTimer* timer) = 0;
     // Semaphores of the submission (a swapchain's acquire and present); null: none.
     virtual VkSemaphore waitSemaphore() const { return VK_NULL_HANDLE; }
     virtual VkSemaphore signalSemaphore() const { return VK_NULL_HANDLE; }
@@ -44,7 +44,7 @@ class OffscreenTarget final : public RenderTarget {
     VkImageView colorView() const override { return color_.view; }
     VkImageView depthView() const override { return depth_.view; }
     void recordBegin(VkCommandBuffer commands) override;
-    void recordEnd(VkCommandBuffer commands, GpuTimer& timer) override;
+    void recordEnd(VkCommandBuffer commands, GpuTimer* timer) override;
     // The last frame read back (RGBA32F targets only): linear RGB, alpha 1, and the coverage
     // (1 where a surface was drawn: the surfaces write alpha 1, the clear and the background 0).
     Result<Frame> frame() const;

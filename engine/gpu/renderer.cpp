@@ -336,10 +336,13 @@ Status Renderer::render(const FrameInputs& inputs, RenderTarget& target, RenderT
     for (const auto& f : impl_->features)
         TEXMAP_TRY(f->prepareFrame({&cam, view, extent, impl_->frameDescriptors}));
     TEXMAP_TRY_ASSIGN(VkCommandBuffer cmd, ctx_.beginCommands());
-    GpuTimer& timer = impl_->timer;
-    timer.reset(cmd);
+    // Timestamps only where the caller reads them: on lavapipe 22.3 a frame's three marks, their
+    // reset and read cost 0.07-0.1 ms, a fifth of a textured cube's frame at 800x600 (README,
+    // "Frames against glmark2").
+    GpuTimer* timer = timings ? &impl_->timer : nullptr;
+    if (timer) timer->reset(cmd);
     target.recordBegin(cmd);
-    timer.mark(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+    if (timer) timer->mark(cmd, 0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
     if (options_.path == RenderPath::Compute) {
         // The compute path's bands (features/render_feature.h) with set 0 bound for compute;
         // then the frame image they shaded made visible to the pass (the compute output).
@@ -358,7 +361,7 @@ Status Renderer::render(const FrameInputs& inputs, RenderTarget& target, RenderT
     const DrawContext dc{cmd, view, impl_->fc.passStages, cam.nearPlane};
     for (const auto& f : impl_->features) f->recordDraws(dc);
     vkCmdEndRendering(cmd);
-    timer.mark(cmd, 1);
+    if (timer) timer->mark(cmd, 1);
     target.recordEnd(cmd, timer);
 
     const auto start = std::chrono::steady_clock::now();
@@ -366,10 +369,10 @@ Status Renderer::render(const FrameInputs& inputs, RenderTarget& target, RenderT
                                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                                   target.signalSemaphore()));
     const auto end = std::chrono::steady_clock::now();
-    TEXMAP_TRY(timer.read());
     if (timings) {
-        timings->gpuMs = timer.ms(0, 1);
-        timings->readbackMs = timer.ms(1, 2);
+        TEXMAP_TRY(timer->read());
+        timings->gpuMs = timer->ms(0, 1);
+        timings->readbackMs = timer->ms(1, 2);
         timings->submitWaitMs = std::chrono::duration<double, std::milli>(end - start).count();
     }
     return Ok{};

@@ -47,6 +47,7 @@ class Renderer {
     ~Renderer();
 
     // One submission: the features' draws into `target`, then the target's own end work.
+    // `timings` null: no timestamps are written (they cost lavapipe 0.07-0.1 ms a frame).
     Status render(const FrameInputs& inputs, RenderTarget& target,
                   RenderTimings* timings = nullptr);
     // Recompiles every pipeline's shaders and swaps the pipelines of the features whose shaders

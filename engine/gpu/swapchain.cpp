@@ -206,7 +206,7 @@ void SwapchainTarget::recordBegin(VkCommandBuffer cmd) {
     transitionImage(cmd, depth_, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
 }
 
-void SwapchainTarget::recordEnd(VkCommandBuffer cmd, GpuTimer& timer) {
+void SwapchainTarget::recordEnd(VkCommandBuffer cmd, GpuTimer* timer) {
     if (overlay) overlay(cmd, current_);
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -225,7 +225,7 @@ void SwapchainTarget::recordEnd(VkCommandBuffer cmd, GpuTimer& timer) {
         access = VK_ACCESS_2_NONE;  // a read: only an execution dependency is needed
         readBackRequested_ = false;
     }
-    timer.mark(cmd, 2);
+    if (timer) timer->mark(cmd, 2);
     if (copiedThisFrame_)
         hostReadBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     // Presentation needs no destination stage: the render-finished semaphore orders it.

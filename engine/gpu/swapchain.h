@@ -55,7 +55,7 @@ class SwapchainTarget final : public RenderTarget {
     VkImageView colorView() const override { return views_[current_]; }
     VkImageView depthView() const override { return depth_.view; }
     void recordBegin(VkCommandBuffer commands) override;
-    void recordEnd(VkCommandBuffer commands, GpuTimer& timer) override;
+    void recordEnd(VkCommandBuffer commands, GpuTimer* timer) override;
     VkSemaphore waitSemaphore() const override { return acquired_; }
     VkSemaphore signalSemaphore() const override { return rendered_[current_]; }
 

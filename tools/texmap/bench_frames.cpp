@@ -53,7 +53,10 @@ struct RowTimes {
 };
 
 // N frames of the row's scene into an offscreen target without read-back, after the warm-up
-// frames: what a viewer's loop does per frame (uniforms, recording, one submission, the fence).
+// frames: what a viewer's loop does per frame (uniforms, recording, one submission, the fence),
+// without timestamps (the frame column and the ratio: a viewer reads its GPU time on few frames,
+// and lavapipe's timestamps cost 0.07-0.1 ms a frame); then N frames with them (the gpu and
+// submit->fence columns).
 Result<RowTimes> timeRow(Context& ctx, ShaderCompiler& compiler, const Row& row,
                          const Settings& s) {
     TEXMAP_TRY_ASSIGN(Scene scene, loadScene(kBenchScenes + row.file, row.overrides));
@@ -68,10 +71,13 @@ Result<RowTimes> timeRow(Context& ctx, ShaderCompiler& compiler, const Row& row,
     for (int i = 0; i < s.warmUp; ++i) TEXMAP_TRY(renderer->render(inputs, *target));
     std::vector<double> gpu, submitWait, frame;
     for (int i = 0; i < s.frames; ++i) {
-        RenderTimings t;
         const auto start = Clock::now();
-        TEXMAP_TRY(renderer->render(inputs, *target, &t));
+        TEXMAP_TRY(renderer->render(inputs, *target));
         frame.push_back(elapsedMs(start));
+    }
+    for (int i = 0; i < s.frames; ++i) {
+        RenderTimings t;
+        TEXMAP_TRY(renderer->render(inputs, *target, &t));
         gpu.push_back(t.gpuMs);
         submitWait.push_back(t.submitWaitMs);
     }
@@ -189,9 +195,9 @@ void printHeader(const Settings& s, const Glmark2& g) {
         std::printf("glmark2: %s\n", g.missing.c_str());
     std::printf(
         "times in ms: median (10th-90th percentile); gpu = timestamps around the draws, "
-        "submit->fence = host time from vkQueueSubmit to the fence, frame = host time of one "
-        "loop iteration (uniforms, recording, submit, wait); ratio = texmap frame / glmark2 "
-        "FrameTime\n");
+        "submit->fence = host time from vkQueueSubmit to the fence (both from N frames with "
+        "timestamps), frame = host time of one loop iteration (uniforms, recording, submit, "
+        "wait) from N frames without timestamps; ratio = texmap frame / glmark2 FrameTime\n");
     std::printf("%-24s %-26s %-26s %-26s %10s %7s  %s\n", "row", "gpu", "submit->fence", "frame",
                 "glmark2", "ratio", "glmark2 benchmark");
 }

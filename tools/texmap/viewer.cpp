@@ -17,6 +17,7 @@ using Clock = std::chrono::steady_clock;
 // Short enough to add little to the reload latency, long enough for an editor's save (a vim save
 // by rename is several events within a millisecond or two).
 constexpr std::chrono::milliseconds kDebounce{30};
+constexpr uint64_t kTimedFrameEvery = 16;  // frames between two whose GPU time is read
 
 const char* presentModeName(VkPresentModeKHR mode) {
     switch (mode) {
@@ -153,7 +154,10 @@ Result<bool> Viewer::frame() {
         TEXMAP_TRY(recreateSwapchain());
         return false;
     }
-    TEXMAP_TRY(renderer_->render({camera_->camera()}, *swapchain_, &timings_));
+    // The GPU time (title, overlay) from one frame in kTimedFrameEvery: timestamps cost lavapipe
+    // 0.07-0.1 ms a frame. view --bench averages it over every frame.
+    const bool timed = args_.bench || presented_ % kTimedFrameEvery == 0;
+    TEXMAP_TRY(renderer_->render({camera_->camera()}, *swapchain_, timed ? &timings_ : nullptr));
     TEXMAP_TRY_ASSIGN(bool presentedCleanly, swapchain_->present());
     if (!presentedCleanly) resized_ = true;  // out of date or suboptimal: recreate next time
     const auto now = Clock::now();
