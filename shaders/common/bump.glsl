@@ -74,20 +74,53 @@ vec3 mapPerturbed(MaterialParams m, BumpFrame f, vec2 uv) {
     return f.normal + m.surfaceBump.x * (v.x * f.tangent + v.y * f.bitangent + v.z * f.normal);
 }
 
+// REPEAT's wrap of a texel index in [-2, w + 1] (the footprint below): one select each way, no
+// integer division (which lavapipe runs lane by lane: measured, the height-map row took 1.4x as
+// long with i % w). The clamp makes it exact for w = 1 too, where every index is texel 0.
+int wrapTexel(int i, int w) {
+    return clamp(i < 0 ? i + w : (i >= w ? i - w : i), 0, w - 1);
+}
+
 // A height map's gradient by central differences one texel apart (the step is the texel size of
 // level 0, the only level read): h_u = (h(st + (1/w, 0)) - h(st - (1/w, 0))) w / 2, likewise h_v;
-// n' = N - s (h_u T + h_v B).
+// n' = N - s (h_u T + h_v B). Each h is the lecture's bilinear lookup (lectureBilinear); a step of
+// one whole texel moves its 2x2 footprint by one texel and keeps its weights (a, b), so the four
+// lookups are written out over the 12 texels of their footprints with the weights of st, instead
+// of four lookups of 4 texels each (measured: bench frames' height-map row, README).
+vec2 heightGradient(sampler2D t, vec2 st) {
+    ivec2 size = textureSize(t, 0);
+#ifdef TEXMAP_DEFECT_LECTURE_NO_HALF_TEXEL
+    vec2 x = (st - floor(st)) * vec2(size);  // sabotage (core/defects.h), as lectureBilinear
+#else
+    vec2 x = (st - floor(st)) * vec2(size) - 0.5;
+#endif
+    vec2 base = floor(x);
+    vec2 a = x - base;
+    ivec2 i0 = ivec2(base);
+    // Columns c[k] = i0.x - 1 + k and rows r[k] = i0.y - 1 + k, k = 0..3, wrapped.
+    int c0 = wrapTexel(i0.x - 1, size.x), c1 = wrapTexel(i0.x, size.x),
+        c2 = wrapTexel(i0.x + 1, size.x), c3 = wrapTexel(i0.x + 2, size.x);
+    int r0 = wrapTexel(i0.y - 1, size.y), r1 = wrapTexel(i0.y, size.y),
+        r2 = wrapTexel(i0.y + 1, size.y), r3 = wrapTexel(i0.y + 2, size.y);
+    float h11 = texelFetch(t, ivec2(c1, r1), 0).r, h21 = texelFetch(t, ivec2(c2, r1), 0).r;
+    float h12 = texelFetch(t, ivec2(c1, r2), 0).r, h22 = texelFetch(t, ivec2(c2, r2), 0).r;
+    // h(st - du) over columns 0-1, h(st + du) over columns 2-3, both on rows 1-2.
+    float minusU = mix(mix(texelFetch(t, ivec2(c0, r1), 0).r, h11, a.x),
+                       mix(texelFetch(t, ivec2(c0, r2), 0).r, h12, a.x), a.y);
+    float plusU = mix(mix(h21, texelFetch(t, ivec2(c3, r1), 0).r, a.x),
+                      mix(h22, texelFetch(t, ivec2(c3, r2), 0).r, a.x), a.y);
+    // h(st - dv) over rows 0-1, h(st + dv) over rows 2-3, both on columns 1-2.
+    float minusV = mix(mix(texelFetch(t, ivec2(c1, r0), 0).r, texelFetch(t, ivec2(c2, r0), 0).r, a.x),
+                       mix(h11, h21, a.x), a.y);
+    float plusV = mix(mix(h12, h22, a.x),
+                      mix(texelFetch(t, ivec2(c1, r3), 0).r, texelFetch(t, ivec2(c2, r3), 0).r, a.x),
+                      a.y);
+    return vec2((plusU - minusU) * (0.5 * float(size.x)), (plusV - minusV) * (0.5 * float(size.y)));
+}
+
 vec3 heightPerturbed(MaterialParams m, BumpFrame f, vec2 uv) {
-    vec2 size = vec2(textureSize(bumpTexture, 0));
-    vec2 st = m.surfaceBump.zw * uv;
-    vec2 du = vec2(1.0 / size.x, 0.0), dv = vec2(0.0, 1.0 / size.y);
-    float hu = (lectureBilinear(bumpTexture, st + du, 0).r -
-                lectureBilinear(bumpTexture, st - du, 0).r) *
-               (0.5 * size.x);
-    float hv = (lectureBilinear(bumpTexture, st + dv, 0).r -
-                lectureBilinear(bumpTexture, st - dv, 0).r) *
-               (0.5 * size.y);
-    return f.normal - m.surfaceBump.x * (hu * f.tangent + hv * f.bitangent);
+    vec2 g = heightGradient(bumpTexture, m.surfaceBump.zw * uv);
+    return f.normal - m.surfaceBump.x * (g.x * f.tangent + g.y * f.bitangent);
 }
 #endif
 
