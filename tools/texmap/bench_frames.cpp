@@ -5,9 +5,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli.h"
@@ -153,15 +158,48 @@ Glmark2 findGlmark2(const Settings& s) {
     return g;
 }
 
+// The running processes named Xvfb (from /proc/PID/comm).
+std::set<std::string> xvfbProcesses() {
+    std::set<std::string> found;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc", error)) {
+        const std::string pid = entry.path().filename().string();
+        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::ifstream comm(entry.path() / "comm");
+        std::string name;
+        if (std::getline(comm, name) && name == "Xvfb") found.insert(pid);
+    }
+    return found;
+}
+
+// xvfb-run returns once glmark2 has exited, having sent its X server the signal to quit without
+// waiting for it: seen here, the Xvfb process stayed up to 1-3 s longer, when the next texmap row
+// is being timed. The next row waits until the servers this run started are gone (at most
+// kXvfbExitWait), so that it never shares the cores with one (in two interleaved runs with and
+// without the wait the rows' times did not differ beyond their spread).
+constexpr std::chrono::seconds kXvfbExitWait{10};
+
+void waitForNewXvfbToExit(const std::set<std::string>& before) {
+    const auto deadline = Clock::now() + kXvfbExitWait;
+    for (;;) {
+        bool lingering = false;
+        for (const std::string& pid : xvfbProcesses()) lingering = lingering || !before.count(pid);
+        if (!lingering || Clock::now() > deadline) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+}
+
 // glmark2's frame time for one benchmark ("FPS: N FrameTime: X ms"), or a negative value when
 // its output has none; the first run also records the version and the GL renderer.
 double runGlmark2(Glmark2& g, const Settings& s, const std::string& benchmark,
                   std::string& output) {
     char duration[32];
     std::snprintf(duration, sizeof duration, ":duration=%g", s.glmark2Seconds);
+    const std::set<std::string> serversBefore = xvfbProcesses();
     output =
         run("'" + g.xvfbRun + "' -a '" + g.binary + "' --off-screen -s " + std::to_string(s.width) +
             "x" + std::to_string(s.height) + " -b '" + benchmark + duration + "'");
+    waitForNewXvfbToExit(serversBefore);
     if (g.renderer.empty()) {
         g.renderer = lineAfter(output, "GL_RENDERER:");
         g.glVersion = lineAfter(output, "GL_VERSION:");
