@@ -199,7 +199,7 @@ double runGlmark2(Glmark2& g, const Settings& s, const std::string& benchmark,
     output =
         run("'" + g.xvfbRun + "' -a '" + g.binary + "' --off-screen -s " + std::to_string(s.width) +
             "x" + std::to_string(s.height) + " -b '" + benchmark + duration + "'");
-    waitForNewXvfbToExit(serversBefore);
+    if (s.frames > 1) waitForNewXvfbToExit(serversBefore);  // not the short version (ctest)
     if (g.renderer.empty()) {
         g.renderer = lineAfter(output, "GL_RENDERER:");
         g.glVersion = lineAfter(output, "GL_VERSION:");
