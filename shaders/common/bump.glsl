@@ -89,14 +89,9 @@ int wrapTexel(int i, int w) {
 // of four lookups of 4 texels each (measured: bench frames' height-map row, README).
 vec2 heightGradient(sampler2D t, vec2 st) {
     ivec2 size = textureSize(t, 0);
-#ifdef TEXMAP_DEFECT_LECTURE_NO_HALF_TEXEL
-    vec2 x = (st - floor(st)) * vec2(size);  // sabotage (core/defects.h), as lectureBilinear
-#else
-    vec2 x = (st - floor(st)) * vec2(size) - 0.5;
-#endif
-    vec2 base = floor(x);
-    vec2 a = x - base;
-    ivec2 i0 = ivec2(base);
+    BilinearFootprint footprint = lectureBilinearFootprint(st, size);
+    ivec2 i0 = footprint.i0;
+    vec2 a = footprint.a;
     // Columns c[k] = i0.x - 1 + k and rows r[k] = i0.y - 1 + k, k = 0..3, wrapped.
     int c0 = wrapTexel(i0.x - 1, size.x), c1 = wrapTexel(i0.x, size.x),
         c2 = wrapTexel(i0.x + 1, size.x), c3 = wrapTexel(i0.x + 2, size.x);

@@ -22,16 +22,27 @@ vec4 lectureNearest(sampler2D t, vec2 uv, int level) {
     return texelFetch(t, ivec2(lectureNearestIndex(uv.x, size.x), lectureNearestIndex(uv.y, size.y)), level);
 }
 
-vec4 lectureBilinear(sampler2D t, vec2 uv, int level) {
-    ivec2 size = textureSize(t, level);
+// The bilinear lookup's lower texel i0 (before the wrap) and its weights a on a level of `size`.
+struct BilinearFootprint {
+    ivec2 i0;
+    vec2 a;
+};
+
+BilinearFootprint lectureBilinearFootprint(vec2 uv, ivec2 size) {
 #ifdef TEXMAP_DEFECT_LECTURE_NO_HALF_TEXEL
     vec2 x = (uv - floor(uv)) * vec2(size);  // sabotage (core/defects.h): the slide's x = u w
 #else
     vec2 x = (uv - floor(uv)) * vec2(size) - 0.5;
 #endif
     vec2 base = floor(x);
-    vec2 a = x - base;
-    ivec2 i0 = ivec2(base);
+    return BilinearFootprint(ivec2(base), x - base);
+}
+
+vec4 lectureBilinear(sampler2D t, vec2 uv, int level) {
+    ivec2 size = textureSize(t, level);
+    BilinearFootprint f = lectureBilinearFootprint(uv, size);
+    ivec2 i0 = f.i0;
+    vec2 a = f.a;
     // u - floor(u) is in [0, 1), so i0 is in [-1, w - 1] and i0 + 1 in [0, w]: the REPEAT wrap
     // of each neighbour is a single select, no division (u - floor(u) may round to 1.0, giving
     // i0 = w - 1 and i0 + 1 = w, which wraps to 0 as it should).
