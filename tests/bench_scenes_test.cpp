@@ -9,13 +9,24 @@
 #include "gpu_fixture.h"
 #include "scene_comparison.h"
 
+namespace texmap::cli {
+// Found by argument-dependent lookup, so in Row's namespace: gtest then names the row.
+void PrintTo(const Row& row, std::ostream* os) {
+    *os << row.name;
+}
+}  // namespace texmap::cli
+
 namespace texmap {
 namespace {
 
 class BenchScenes : public test::GpuTest, public ::testing::WithParamInterface<cli::Row> {};
 
-void PrintTo(const cli::Row& row, std::ostream* os) {
-    *os << row.name;
+// The row's name with every character but letters and digits as '_' (a test name, a folder).
+std::string identifier(const cli::Row& row) {
+    std::string name = row.name;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
 }
 
 TEST_P(BenchScenes, MatchReference) {
@@ -27,10 +38,7 @@ TEST_P(BenchScenes, MatchReference) {
     ASSERT_TRUE(result) << result.error().message;
     std::printf("%s: %s\n", row.name, formatStats(result->stats, CompareOptions{}).c_str());
     if (result->stats.failing > 0) {
-        std::string name = row.name;
-        for (char& c : name)
-            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-        auto dir = writeComparisonImages(test::testOutputDir("bench_scenes/" + name),
+        auto dir = writeComparisonImages(test::testOutputDir("bench_scenes/" + identifier(row)),
                                          result->actual, result->expected, result->diff);
         ADD_FAILURE() << result->stats.failing << " failing pixels; images in "
                       << (dir ? *dir : "(could not write)");
@@ -79,12 +87,7 @@ TEST_F(BenchScenesShading, GouraudCubeIsThePerFragmentCube) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, BenchScenes, ::testing::ValuesIn(cli::benchRows()),
-                         [](const auto& info) {
-                             std::string name = info.param.name;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+                         [](const auto& info) { return identifier(info.param); });
 
 }  // namespace
 }  // namespace texmap

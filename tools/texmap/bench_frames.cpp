@@ -195,11 +195,13 @@ double runGlmark2(Glmark2& g, const Settings& s, const std::string& benchmark,
                   std::string& output) {
     char duration[32];
     std::snprintf(duration, sizeof duration, ":duration=%g", s.glmark2Seconds);
-    const std::set<std::string> serversBefore = xvfbProcesses();
+    const bool waitForServer = s.frames > 1;  // not the short version (ctest)
+    const std::set<std::string> serversBefore =
+        waitForServer ? xvfbProcesses() : std::set<std::string>{};
     output =
         run("'" + g.xvfbRun + "' -a '" + g.binary + "' --off-screen -s " + std::to_string(s.width) +
             "x" + std::to_string(s.height) + " -b '" + benchmark + duration + "'");
-    if (s.frames > 1) waitForNewXvfbToExit(serversBefore);  // not the short version (ctest)
+    if (waitForServer) waitForNewXvfbToExit(serversBefore);
     if (g.renderer.empty()) {
         g.renderer = lineAfter(output, "GL_RENDERER:");
         g.glVersion = lineAfter(output, "GL_VERSION:");

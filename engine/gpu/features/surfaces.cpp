@@ -87,7 +87,7 @@ class SurfacesFeature final : public RenderFeature {
     Status buildLayouts(FeatureContext& fc, const SetDesc& frameSet);
     Status buildGroupPipeline(FeatureContext& fc, SurfaceGroup& group,
                               const std::vector<uint32_t>& vertex);
-    Status addTessellationStages(FeatureContext& fc, const SurfaceGroup& group,
+    Status addTessellationStages(FeatureContext& fc, const SpecializationValues& constants,
                                  const std::map<std::string, std::string>& defines,
                                  GraphicsPipelineDesc& desc);
     // The tessellated variant's vertex, control and evaluation stages (compiled per group: the
@@ -176,7 +176,8 @@ Status SurfacesFeature::buildLayouts(FeatureContext& fc, const SetDesc& frameSet
 // Displacement in the tessellation stages (core/surface_options.h, "displacement"): the base
 // mesh's triangles are patches of three control points, refined and displaced by
 // surface.tesc.glsl and surface.tese.glsl, in place of the vertex stage's outputs.
-Status SurfacesFeature::addTessellationStages(FeatureContext& fc, const SurfaceGroup& g,
+Status SurfacesFeature::addTessellationStages(FeatureContext& fc,
+                                              const SpecializationValues& constants,
                                               const std::map<std::string, std::string>& defines,
                                               GraphicsPipelineDesc& desc) {
     if (!fc.ctx.enabled().tessellationShader)
@@ -201,8 +202,8 @@ Status SurfacesFeature::addTessellationStages(FeatureContext& fc, const SurfaceG
     desc.stages[0] = {VK_SHADER_STAGE_VERTEX_BIT, &tessellationSpirv[n - 3], {}};
     desc.stages.push_back(
         {VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, &tessellationSpirv[n - 2], {}});
-    desc.stages.push_back({VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, &tessellationSpirv[n - 1],
-                           g.constants(fc.scene, firstLightOnly)});
+    desc.stages.push_back(
+        {VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, &tessellationSpirv[n - 1], constants});
     desc.topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
     desc.patchControlPoints = 3;
     return Ok{};
@@ -222,12 +223,12 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
                                   defines,
                                   {{"texmap/material.glsl", materialFile}}},
                                  label));
+    const SpecializationValues constants = g.constants(fc.scene, firstLightOnly);
     GraphicsPipelineDesc desc;
     desc.label = "surface/" + g.kind +
                  (g.shading & gpu::kShadingTessellated ? std::string(" (tessellated)") : "");
-    desc.stages = {
-        {VK_SHADER_STAGE_VERTEX_BIT, &vertex, g.constants(fc.scene, firstLightOnly)},
-        {VK_SHADER_STAGE_FRAGMENT_BIT, &fragment, g.constants(fc.scene, firstLightOnly)}};
+    desc.stages = {{VK_SHADER_STAGE_VERTEX_BIT, &vertex, constants},
+                   {VK_SHADER_STAGE_FRAGMENT_BIT, &fragment, constants}};
     desc.layout = g.layout.pipelineLayout();
     desc.colorFormat = fc.options.colorFormat;
     desc.depthFormat = fc.options.depthFormat;
@@ -240,15 +241,15 @@ Status SurfacesFeature::buildGroupPipeline(FeatureContext& fc, SurfaceGroup& g,
                       {VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, tangent)}}};
     if (g.shading & gpu::kShadingTessellated) {
         // (the bump's defines only: the evaluation stage reads the height, not the kind)
-        TEXMAP_TRY(addTessellationStages(fc, g, shadingDefines(g.shading), desc));
+        TEXMAP_TRY(addTessellationStages(fc, constants, shadingDefines(g.shading), desc));
     }
     TEXMAP_TRY_ASSIGN(g.pipeline, createGraphicsPipeline(fc.ctx, desc));
     fc.ctx.objects().describe(
-        g.pipeline.serial(), "variant " + kind->variantName(g.variant) + ", " +
-                                 shadingVariantName(g.shading) + " (specialization constants 0 = " +
-                                 std::to_string(g.variant) + ", 1 = " + std::to_string(g.shading) +
-                                 ", 2 = " + std::to_string(fc.scene.lights.size()) + " lights)" +
-                                 (fc.options.wireframe ? ", wireframe" : ""));
+        g.pipeline.serial(),
+        "variant " + kind->variantName(g.variant) + ", " + shadingVariantName(g.shading) +
+            " (specialization constants 0 = " + std::to_string(g.variant) +
+            ", 1 = " + std::to_string(g.shading) + ", 2 = " + std::to_string(constants[2]) +
+            " lights)" + (fc.options.wireframe ? ", wireframe" : ""));
     return Ok{};
 }
 
