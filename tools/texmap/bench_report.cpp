@@ -37,7 +37,9 @@ I mod N (0 <= I < N), written to DIR/report-shard-I-of-N.csv for texmap bench me
 output folder (default out/report: report.csv, report.md); --knobs: only these knobs; --list:
 print the knobs and points each scene has and stop. References are cached in --reference-cache
 (default $TEXMAP_REFERENCE_CACHE, $XDG_CACHE_HOME/texmap/reference or ~/.cache/texmap/reference).
-Validation is off unless --validate (a benchmark).
+Validation is off unless --validate (a benchmark). A run that stops part way (killed, out of
+time) leaves its finished points in DIR/<its CSV>.partial; the same command again resumes there,
+measuring only the points not finished (docs/report/scale-out.md).
 )";
 
 namespace {
@@ -156,9 +158,18 @@ int listPlan(const std::vector<PlannedPoint>& plan) {
     return 0;
 }
 
+// What a run did, counted for its last line: a rerun after a kill shows there that it measured
+// only the points the killed run had not finished, and rendered only the references that were
+// not in the cache.
+struct RunCounts {
+    int pointsResumed = 0, pointsMeasured = 0;
+    int referencesFromCache = 0, referencesRendered = 0, entriesDiscarded = 0;
+};
+
 // Phase 1: every reference the points need, by request id.
 Result<std::map<std::string, ReferenceResult>> references(
-    const std::vector<ReferenceRequest>& requests, ReferenceCache& cache, Progress& progress) {
+    const std::vector<ReferenceRequest>& requests, ReferenceCache& cache, Progress& progress,
+    RunCounts& counts) {
     std::map<std::string, ReferenceResult> out;
     for (const ReferenceRequest& r : requests) {
         const std::string id = requestId(r);
@@ -166,12 +177,15 @@ Result<std::map<std::string, ReferenceResult>> references(
                                 std::to_string(r.samplesPerAxis));
         TEXMAP_TRY_ASSIGN(ReferenceResult result, cache.get(r));
         progress.finishReference();
+        ++(result.fromCache ? counts.referencesFromCache : counts.referencesRendered);
+        if (!result.discarded.empty()) ++counts.entriesDiscarded;
         progress.log(
             "reference " + fs::path(r.scenePath).stem().string() + " " + std::to_string(r.width) +
             "x" + std::to_string(r.height) + " k" + std::to_string(r.samplesPerAxis) + ": " +
             (result.fromCache ? "from the cache"
                               : "rendered in " + fixed(result.renderMs / 1000.0, 1) + " s") +
-            " (" + result.key.substr(0, 12) + ")");
+            " (" + result.key.substr(0, 12) + ")" +
+            (result.discarded.empty() ? "" : ", its cache entry discarded: " + result.discarded));
         out[id] = std::move(result);
     }
     return out;
@@ -193,9 +207,15 @@ std::vector<ReferenceRequest> neededReferences(const std::vector<PlannedPoint>& 
     return requests;
 }
 
-Row pointRow(const PlannedPoint& p, const ReportOptions& o, int total, const Measurement& m,
-             const ErrorStats& e, const ReferenceResult& truth, const ErrorStats* convergence) {
-    const Spread gpu = spreadOf(m.gpuMs), wall = spreadOf(m.wallMs);
+// The columns that say which point of which sweep a row is, and what its truth is: equal in a
+// killed run's rows and in this run's for the same point (resumeRows()).
+const char* const kIdentityColumns[] = {
+    "point",     "points_total", "shard",  "scene",   "knob",      "truth",
+    "setting",   "group",        "x",      "width",   "height",    "spp",
+    "overrides", "defects",      "frames", "truth_k", "truth_key", "truth_overrides"};
+
+Row pointIdentity(const PlannedPoint& p, const ReportOptions& o, int total,
+                  const std::string& truthKey) {
     Row r;
     r["point"] = std::to_string(p.index);
     r["points_total"] = std::to_string(total);
@@ -214,6 +234,17 @@ Row pointRow(const PlannedPoint& p, const ReportOptions& o, int total, const Mea
     r["overrides"] = joined(p.point.overrides, " ; ");
     r["defects"] =
         joined(std::vector<std::string>(p.point.defects.begin(), p.point.defects.end()), " ");
+    r["frames"] = std::to_string(o.frames);
+    r["truth_k"] = std::to_string(p.truth.samplesPerAxis);
+    r["truth_key"] = truthKey;
+    r["truth_overrides"] = joined(p.truth.overrides, " ; ");
+    return r;
+}
+
+Row pointRow(const PlannedPoint& p, const ReportOptions& o, int total, const Measurement& m,
+             const ErrorStats& e, const ReferenceResult& truth, const ErrorStats* convergence) {
+    const Spread gpu = spreadOf(m.gpuMs), wall = spreadOf(m.wallMs);
+    Row r = pointIdentity(p, o, total, truth.key);
     r["frames"] = std::to_string(m.gpuMs.size());
     r["gpu_ms"] = fixed(gpu.median, 4);
     r["gpu_ms_q1"] = fixed(gpu.q1, 4);
@@ -227,13 +258,68 @@ Row pointRow(const PlannedPoint& p, const ReportOptions& o, int total, const Mea
     r["p999_255"] = fixed(e.p999, 4);
     r["max_255"] = fixed(e.max, 4);
     r["nan_pixels"] = std::to_string(e.nanPixels);
-    r["truth_k"] = std::to_string(p.truth.samplesPerAxis);
     r["truth_ms"] = fixed(truth.renderMs, 0);
-    r["truth_key"] = truth.key;
-    r["truth_overrides"] = joined(p.truth.overrides, " ; ");
     r["conv_rmse_255"] = convergence ? fixed(convergence->rmse, 4) : "";
     r["conv_max_255"] = convergence ? fixed(convergence->max, 4) : "";
     return r;
+}
+
+// The CSV this run writes: its shard's, or the whole report's.
+std::string outputCsv(const ReportOptions& o) {
+    return o.shards > 1 ? o.out + "/report-shard-" + std::to_string(o.shard) + "-of-" +
+                              std::to_string(o.shards) + ".csv"
+                        : o.out + "/report.csv";
+}
+
+// The rows finished so far, rewritten (whole, atomic_file.h) after every point: what a rerun
+// resumes from when this run is killed. Removed once the CSV itself is written.
+std::string partialCsv(const ReportOptions& o) {
+    return outputCsv(o) + ".partial";
+}
+
+void insertInPointOrder(Table& table, Row row) {
+    const long point = std::strtol(row.at("point").c_str(), nullptr, 10);
+    auto at = std::find_if(table.rows.begin(), table.rows.end(), [&](const Row& r) {
+        return std::strtol(r.at("point").c_str(), nullptr, 10) > point;
+    });
+    table.rows.insert(at, std::move(row));
+}
+
+// The rows of an earlier run of this shard that stopped part way (killed, out of time), from
+// its partial CSV. A row is taken only where it is the same point of the same sweep: every
+// identity column (the truth's cache key included, so a changed scene, texture or reference
+// makes the point new) equal to what this run would write; the others are measured again.
+Result<Table> resumeRows(const std::vector<PlannedPoint>& mine, int total, const ReportOptions& o,
+                         const ReferenceCache& cache, int& dropped) {
+    Table resumed;
+    std::error_code ec;
+    const std::string partial = partialCsv(o);
+    if (!fs::exists(partial, ec)) return resumed;
+    auto earlier = readCsv(partial);
+    if (!earlier) {
+        std::printf("bench report: %s is not readable (%s): every point is measured\n",
+                    partial.c_str(), earlier.error().message.c_str());
+        return resumed;
+    }
+    std::map<std::string, const PlannedPoint*> byIndex;
+    for (const PlannedPoint& p : mine) byIndex[std::to_string(p.index)] = &p;
+    for (Row& row : earlier->rows) {
+        auto planned = byIndex.find(row["point"]);
+        bool same = planned != byIndex.end();
+        if (same) {
+            TEXMAP_TRY_ASSIGN(const std::string key, cache.key(planned->second->truth));
+            const Row identity = pointIdentity(*planned->second, o, total, key);
+            for (const char* column : kIdentityColumns)
+                same = same && row[column] == identity.at(column);
+        }
+        if (!same) {
+            ++dropped;
+            continue;
+        }
+        byIndex.erase(planned);  // a point once
+        insertInPointOrder(resumed, std::move(row));
+    }
+    return resumed;
 }
 
 // Validation messages of a device the sweep is done with: this error (the messages' count is
@@ -250,22 +336,26 @@ Status closeGpu(std::optional<Gpu>& gpu) {
 // Phase 2: the points on the GPU, each scene on a device of its own: one scene's pipelines and
 // memory do not carry into the next scene's timings, and lavapipe (Mesa 22.3.6) crashed in
 // vkCreateGraphicsPipelines for displacement.json's tessellation pipeline on a device that had
-// drawn degenerate.json before (SIGBUS; the scene alone draws).
-Result<Table> measureAll(const std::vector<PlannedPoint>& points, int total, const ReportOptions& o,
-                         const std::map<std::string, ReferenceResult>& refs, Progress& progress) {
-    Table table;
+// drawn degenerate.json before (SIGBUS; the scene alone draws). Each finished point goes into
+// `table` (which holds the resumed rows) and the partial CSV before its line is printed, so a
+// point that printed its line is never measured again.
+Status measureAll(const std::vector<PlannedPoint>& points, int total, const ReportOptions& o,
+                  const std::map<std::string, ReferenceResult>& refs, Progress& progress,
+                  Table& table, RunCounts& counts) {
     std::map<std::string, ErrorStats> convergence;
     std::optional<Gpu> device;
     std::string deviceScene;
+    bool devicePrinted = false;
     for (const PlannedPoint& p : points) {
         if (!device || p.scenePath != deviceScene) {
             TEXMAP_TRY(closeGpu(device));
             TEXMAP_TRY_ASSIGN(Gpu opened, openGpu(o.common));
             device = std::move(opened);
             deviceScene = p.scenePath;
-            if (table.rows.empty()) {
+            if (!devicePrinted) {
                 progress.log("");
                 printDevice(*device->context);
+                devicePrinted = true;
             }
         }
         Gpu& gpu = *device;
@@ -290,9 +380,11 @@ Result<Table> measureAll(const std::vector<PlannedPoint>& points, int total, con
             }
             conv = &convergence[id];
         }
-        table.rows.push_back(pointRow(p, o, total, *m, e, truth, conv));
+        const Row r = pointRow(p, o, total, *m, e, truth, conv);
+        insertInPointOrder(table, r);
+        TEXMAP_TRY(writeCsv(partialCsv(o), table));
+        ++counts.pointsMeasured;
         progress.finishPoint();
-        const Row& r = table.rows.back();
         progress.log("[" + std::to_string(p.index + 1) + "/" + std::to_string(total) + "] " + what +
                      ": gpu " + r.at("gpu_ms") + " ms [" + r.at("gpu_ms_q1") + "-" +
                      r.at("gpu_ms_q3") + "], RMSE " + fixed(e.rmse, 2) + "/255, p99.9 " +
@@ -300,13 +392,11 @@ Result<Table> measureAll(const std::vector<PlannedPoint>& points, int total, con
                      (e.nanPixels ? ", NaN pixels " + std::to_string(e.nanPixels) : ""));
     }
     TEXMAP_TRY(closeGpu(device));
-    return table;
+    return Ok{};
 }
 
 Status writeOutputs(Table& table, const ReportOptions& o, bool complete) {
-    const std::string csv = o.shards > 1 ? o.out + "/report-shard-" + std::to_string(o.shard) +
-                                               "-of-" + std::to_string(o.shards) + ".csv"
-                                         : o.out + "/report.csv";
+    const std::string csv = outputCsv(o);
     if (complete) markPareto(table);
     TEXMAP_TRY(writeCsv(csv, table));
     std::printf("wrote %s\n", csv.c_str());
@@ -314,6 +404,26 @@ Status writeOutputs(Table& table, const ReportOptions& o, bool complete) {
     TEXMAP_TRY(writeText(o.out + "/report.md", markdownReport(table)));
     std::printf("wrote %s\n", (o.out + "/report.md").c_str());
     return Ok{};
+}
+
+std::vector<PlannedPoint> notYetMeasured(const std::vector<PlannedPoint>& mine,
+                                         const Table& resumed) {
+    std::vector<PlannedPoint> left;
+    for (const PlannedPoint& p : mine) {
+        const bool done = std::any_of(resumed.rows.begin(), resumed.rows.end(), [&](const Row& r) {
+            return r.at("point") == std::to_string(p.index);
+        });
+        if (!done) left.push_back(p);
+    }
+    return left;
+}
+
+void printCounts(const RunCounts& c) {
+    std::printf(
+        "bench report: %d points resumed, %d measured; references: %d from the cache, %d "
+        "rendered, %d cache entries discarded\n",
+        c.pointsResumed, c.pointsMeasured, c.referencesFromCache, c.referencesRendered,
+        c.entriesDiscarded);
 }
 
 int runReport(int argc, char** argv) {
@@ -326,27 +436,43 @@ int runReport(int argc, char** argv) {
     std::vector<PlannedPoint> mine;
     for (const PlannedPoint& p : *plan)
         if (p.index % o.shards == o.shard) mine.push_back(p);
-    const auto requests = neededReferences(mine);
+    ReferenceCache cache(o.referenceCache);
+    RunCounts counts;
+    int dropped = 0;
+    auto resumed = resumeRows(mine, int(plan->size()), o, cache, dropped);
+    if (!resumed) return fail(resumed.error().message);
+    Table table = std::move(*resumed);
+    counts.pointsResumed = int(table.rows.size());
+    const std::vector<PlannedPoint> left = notYetMeasured(mine, table);
+    const auto requests = neededReferences(left);
     std::printf(
         "bench report: %zu scenes, %zu of %zu points (shard %d/%d), %zu references, "
         "%dx%d, %d timed frames per point\n",
         o.plan.scenes.size(), mine.size(), plan->size(), o.shard, o.shards, requests.size(),
         o.plan.width, o.plan.height, o.frames);
+    if (counts.pointsResumed > 0 || dropped > 0)
+        std::printf(
+            "bench report: resuming from %s: %d points finished there%s\n", partialCsv(o).c_str(),
+            counts.pointsResumed,
+            dropped
+                ? (", " + std::to_string(dropped) + " rows of another sweep measured again").c_str()
+                : "");
+    std::fflush(stdout);  // before the first reference: a pipe (a job's log) shows it at once
     const auto start = Clock::now();
-    ReferenceCache cache(o.referenceCache);
-    Table table;
     {
-        Progress progress(int(requests.size()), int(mine.size()));
-        auto refs = references(requests, cache, progress);
+        Progress progress(int(requests.size()), int(left.size()));
+        auto refs = references(requests, cache, progress, counts);
         if (!refs) return fail(refs.error().message);
-        auto measured = measureAll(mine, int(plan->size()), o, *refs, progress);
+        auto measured = measureAll(left, int(plan->size()), o, *refs, progress, table, counts);
         if (!measured && measured.error().message == kValidationStop) return kExitValidation;
         if (!measured) return fail(measured.error().message);
-        table = std::move(*measured);
     }
     const bool complete = o.shards == 1;
     if (auto written = writeOutputs(table, o, complete); !written)
         return fail(written.error().message);
+    std::error_code ec;
+    fs::remove(partialCsv(o), ec);
+    printCounts(counts);
     std::printf("bench report: %.1f s\n", elapsedMs(start) / 1000.0);
     return 0;
 }

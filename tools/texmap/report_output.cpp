@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "atomic_file.h"
+
 namespace texmap::report {
 
 const std::vector<std::string> kColumns = {
@@ -75,18 +77,7 @@ const std::string& field(const Row& r, const char* column) {
 }  // namespace
 
 Status writeText(const std::string& path, const std::string& text) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        if (!out) return makeError("cannot write " + temporary);
-    }
-    fs::rename(temporary, path, ec);
-    if (ec) return makeError("cannot rename " + temporary + ": " + ec.message());
-    return Ok{};
+    return writeFileAtomically(path, text);
 }
 
 Status writeCsv(const std::string& path, const Table& table) {

@@ -35,7 +35,7 @@ void markPareto(Table& table);
 // front.
 std::string markdownReport(const Table& table);
 
-// Writes `path` through a temporary file and a rename.
+// Writes `path` whole or not at all (atomic_file.h: a temporary name of its own, then a rename).
 Status writeText(const std::string& path, const std::string& text);
 
 }  // namespace texmap::report

@@ -8,9 +8,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "core/scene.h"
 #include "core/texture_frame.h"
 #include "core/texture_image.h"
@@ -24,7 +24,7 @@ namespace {
 
 // Bumped when the cache's file format or the reference's fixed settings below change.
 constexpr const char* kCacheFormat = "texmap reference cache 1: rgba32f, no bounds";
-constexpr char kMagic[8] = {'T', 'X', 'R', 'E', 'F', '0', '0', '1'};
+constexpr char kMagic[8] = {'T', 'X', 'R', 'E', 'F', '0', '0', '2'};
 
 // Two FNV-1a streams over the same bytes with different offsets, mixed at the end: 128 bits,
 // plenty against accidental collisions (nothing here is adversarial).
@@ -108,40 +108,72 @@ std::vector<std::string> sceneFiles(const Scene& scene) {
     return files;
 }
 
-Status writeCached(const fs::path& path, const Frame& frame) {
-    // A temporary name of this writer's own: shards of a job array that share the cache may
-    // render the same reference at once, and a shared name would interleave their bytes or
-    // let one rename the other's file away. The rename itself is atomic, and either copy is the
-    // same picture.
-    std::random_device random;
-    const fs::path temporary =
-        path.string() + "." + std::to_string(random()) + std::to_string(random()) + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        const int32_t size[2] = {frame.width, frame.height};
-        out.write(kMagic, sizeof kMagic);
-        out.write(reinterpret_cast<const char*>(size), sizeof size);
-        out.write(reinterpret_cast<const char*>(frame.rgba.data()),
-                  std::streamsize(frame.rgba.size() * sizeof(glm::vec4)));
-        if (!out) return makeError("cannot write " + temporary.string());
-    }
-    std::error_code ec;
-    fs::rename(temporary, path, ec);
-    if (ec) return makeError("cannot rename " + temporary.string() + ": " + ec.message());
-    return Ok{};
+// A cache entry (format TXREF002): the magic, int32 width and height, the render's time in ms
+// (double), the rgba32f pixels row by row, then the checksum: Hash128 of every byte before it,
+// as 32 hex digits. The entry is written whole under a temporary name and renamed into place
+// (atomic_file.h), so a reader never meets one half written; the checksum catches what the rename
+// cannot: a file damaged afterwards (a truncated copy, a flipped bit on a shared file system).
+constexpr size_t kChecksumChars = 32;
+
+std::string entryChecksum(const char* bytes, size_t size) {
+    Hash128 h;
+    h.add(bytes, size);
+    return h.hex();
 }
 
-bool readCached(const fs::path& path, int width, int height, Frame& frame) {
-    std::ifstream in(path, std::ios::binary);
-    char magic[sizeof kMagic];
-    int32_t size[2];
-    if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0 ||
-        !in.read(reinterpret_cast<char*>(size), sizeof size) || size[0] != width ||
-        size[1] != height)
-        return false;
-    frame = Frame(width, height);
-    return bool(in.read(reinterpret_cast<char*>(frame.rgba.data()),
-                        std::streamsize(frame.rgba.size() * sizeof(glm::vec4))));
+Status writeEntry(const fs::path& path, const Frame& frame, double renderMs) {
+    const int32_t size[2] = {frame.width, frame.height};
+    const size_t pixelBytes = frame.rgba.size() * sizeof(glm::vec4);
+    std::string bytes;
+    bytes.reserve(sizeof kMagic + sizeof size + sizeof renderMs + pixelBytes + kChecksumChars);
+    bytes.append(kMagic, sizeof kMagic);
+    bytes.append(reinterpret_cast<const char*>(size), sizeof size);
+    bytes.append(reinterpret_cast<const char*>(&renderMs), sizeof renderMs);
+    bytes.append(reinterpret_cast<const char*>(frame.rgba.data()), pixelBytes);
+    bytes += entryChecksum(bytes.data(), bytes.size());
+    return writeFileAtomically(path.string(), bytes);
+}
+
+// What reading an entry found: none, a valid one (frame, renderMs), or one not to trust
+// (`problem` says why).
+struct EntryRead {
+    bool valid = false;
+    std::string problem;
+    Frame frame;
+    double renderMs = 0;
+};
+
+EntryRead readEntry(const fs::path& path, int width, int height) {
+    EntryRead read;
+    std::string bytes;
+    if (!readFile(path.string(), bytes)) return read;  // not cached
+    const size_t header = sizeof kMagic + 2 * sizeof(int32_t) + sizeof(double);
+    const size_t expected =
+        header + size_t(width) * size_t(height) * sizeof(glm::vec4) + kChecksumChars;
+    int32_t size[2] = {0, 0};
+    if (bytes.size() >= header) std::memcpy(size, bytes.data() + sizeof kMagic, sizeof size);
+    if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, 5) != 0) {
+        read.problem = "not a texmap reference entry";
+    } else if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+        read.problem = "format " + bytes.substr(0, sizeof kMagic) + ", this texmap reads " +
+                       std::string(kMagic, sizeof kMagic);
+    } else if (bytes.size() < header || size[0] != width || size[1] != height) {
+        read.problem =
+            "its size is not the request's " + std::to_string(width) + "x" + std::to_string(height);
+    } else if (bytes.size() != expected) {
+        read.problem = std::to_string(bytes.size()) + " bytes, " + std::to_string(expected) +
+                       " expected (truncated?)";
+    } else if (entryChecksum(bytes.data(), expected - kChecksumChars) !=
+               bytes.substr(expected - kChecksumChars)) {
+        read.problem = "its checksum does not match its content";
+    } else {
+        std::memcpy(&read.renderMs, bytes.data() + sizeof kMagic + sizeof size, sizeof(double));
+        read.frame = Frame(width, height);
+        std::memcpy(read.frame.rgba.data(), bytes.data() + header,
+                    read.frame.rgba.size() * sizeof(glm::vec4));
+        read.valid = true;
+    }
+    return read;
 }
 
 Result<Frame> renderReference(const Scene& scene, const ReferenceRequest& r) {
@@ -206,13 +238,19 @@ Result<ReferenceResult> ReferenceCache::get(const ReferenceRequest& r) {
     TEXMAP_TRY_ASSIGN(result.key, key(r));
     const fs::path file = fs::path(dir_) / (result.key + ".tref");
     const fs::path note = fs::path(dir_) / (result.key + ".txt");
-    if (!dir_.empty() && readCached(file, r.width, r.height, result.frame)) {
-        result.fromCache = true;
-        std::ifstream in(note);
-        std::string word;
-        while (in >> word)
-            if (word == "render_ms") in >> result.renderMs;
-        return result;
+    if (!dir_.empty()) {
+        EntryRead cached = readEntry(file, r.width, r.height);
+        if (cached.valid) {
+            result.frame = std::move(cached.frame);
+            result.renderMs = cached.renderMs;
+            result.fromCache = true;
+            return result;
+        }
+        // Never trusted: rendered again, and the new entry renamed over it.
+        result.discarded = cached.problem;
+        if (!cached.problem.empty())
+            std::fprintf(stderr, "reference cache: %s: discarded (%s); rendering it again\n",
+                         file.string().c_str(), cached.problem.c_str());
     }
     TEXMAP_TRY_ASSIGN(const Scene scene, loadScene(r.scenePath, r.overrides));
     const auto start = std::chrono::steady_clock::now();
@@ -223,13 +261,14 @@ Result<ReferenceResult> ReferenceCache::get(const ReferenceRequest& r) {
     std::error_code ec;
     fs::create_directories(dir_, ec);
     if (ec) return makeError("cannot create the reference cache " + dir_ + ": " + ec.message());
-    TEXMAP_TRY(writeCached(file, result.frame));
+    TEXMAP_TRY(writeEntry(file, result.frame, result.renderMs));
     // What the entry is, for a person looking at the cache (the key alone says nothing).
-    std::ofstream out(note);
+    std::ostringstream out;
     out << "scene " << r.scenePath << "\nsize " << r.width << "x" << r.height << "\nk "
         << r.samplesPerAxis << (r.exactShapes ? "\nexact shapes" : "") << "\nrender_ms "
         << result.renderMs << "\n";
     for (const std::string& o : r.overrides) out << "set " << o << "\n";
+    TEXMAP_TRY(writeFileAtomically(note.string(), out.str()));
     return result;
 }
 

@@ -31,6 +31,9 @@ struct ReferenceResult {
     bool fromCache = false;
     double renderMs = 0;  // the render's time (when it was rendered now, else when it was cached)
     std::string key;
+    // Why the cached entry was not trusted (truncated, checksum, format), when one was found and
+    // rendered again instead; empty otherwise.
+    std::string discarded;
 };
 
 // $TEXMAP_REFERENCE_CACHE, else $XDG_CACHE_HOME/texmap/reference, else ~/.cache/texmap/reference.
