@@ -27,6 +27,8 @@ gtest_discover_tests(texmap_gpu_tests DISCOVERY_TIMEOUT 60
 add_subdirectory(fuzz)
 # The viewer and hot reload end to end, under a virtual X server (tests/viewer/CMakeLists.txt).
 add_subdirectory(viewer)
+# The report's Slurm array run on a one-node Slurm on localhost (tests/slurm/CMakeLists.txt).
+add_subdirectory(slurm)
 
 # Validation required: without VK_LAYER_KHRONOS_validation (an empty layer path) the GPU tests and
 # a capture stop with a message naming the Debian package, instead of passing with "zero messages"

@@ -14,6 +14,7 @@ TEXMAP_PACKAGES=(
   libglm-dev libglfw3-dev libopenimageio-dev openimageio-tools libtinygltf-dev
   nlohmann-json3-dev libgtest-dev xvfb python3-matplotlib libimgui-dev pkg-config
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 
 # The packages that are not installed, from one dpkg-query call (one process per package took

@@ -3,15 +3,18 @@
 #   release   the ctest suite in build/ (Release; validation layer on);
 #   sanitize  build-sanitize/ (Release flags plus ASan and UBSan, TEXMAP_SANITIZE): the tests listed
 #             below, with zero sanitizer reports allowed;
+#   slurm     the report's Slurm array run (ctest label slurm, tests/slurm): a one-node Slurm on
+#             localhost runs tools/slurm/report.sbatch and its dependent merge; prints the run's
+#             wall time and result (skipped, with the reason, where the daemons cannot run);
 #   fuzz      build-fuzz/ (clang, libFuzzer, TEXMAP_FUZZ): the scene loader fuzzed for
 #             TEXMAP_FUZZ_SECONDS (60), plus the replay of every committed fuzz input.
-#   tools/test.sh                    all three stages
+#   tools/test.sh                    all four stages
 #   tools/test.sh [ctest options...] the release stage only, with those options (e.g. -R Cli)
-# TEXMAP_TEST_STAGES="release sanitize fuzz" picks stages explicitly.
+# TEXMAP_TEST_STAGES="release slurm sanitize fuzz" picks stages explicitly.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
-if [ $# -gt 0 ]; then default_stages="release"; else default_stages="release sanitize fuzz"; fi
+if [ $# -gt 0 ]; then default_stages="release"; else default_stages="release slurm sanitize fuzz"; fi
 stages=" ${TEXMAP_TEST_STAGES:-$default_stages} "
 jobs="$(nproc)"
 
@@ -19,8 +22,18 @@ stage_time() { echo "texmap: $1 stage took $((SECONDS - $2)) s"; }
 
 if [[ "$stages" == *" release "* ]]; then
   start=$SECONDS
-  ctest --test-dir "$TEXMAP_BUILD" --output-on-failure -j"$jobs" "$@"
+  # The slurm label runs in its own stage when there is one (its daemons want the machine quiet).
+  release_exclude=()
+  if [[ "$stages" == *" slurm "* ]]; then release_exclude=(-LE slurm); fi
+  ctest --test-dir "$TEXMAP_BUILD" --output-on-failure -j"$jobs" "${release_exclude[@]}" "$@"
   stage_time release "$start"
+fi
+
+if [[ "$stages" == *" slurm "* ]]; then
+  start=$SECONDS
+  # Verbose: the test's own lines say the Slurm run's wall time and result, or why it was skipped.
+  ctest --test-dir "$TEXMAP_BUILD" --output-on-failure -V -L slurm
+  stage_time slurm "$start"
 fi
 
 if [[ "$stages" == *" sanitize "* ]]; then
