@@ -3,6 +3,7 @@
 //   u = 1/2 + atan2(d.x, -d.z) / (2 pi),  v = acos(d.y / |d|) / pi,
 // sampled at level 0 (the image has one level, so the u seam cannot pick a coarse mip).
 #include "common/bindings.glsl"
+#include "common/final_color.glsl"
 #include "common/surface_point.glsl"
 
 #ifdef TEXMAP_SKYBOX
@@ -20,7 +21,7 @@ void main() {
     vec3 d = normalize(frame.cameraForward.xyz + ndc.x * frame.cameraRight.xyz +
                        ndc.y * frame.cameraUp.xyz);
 #ifdef TEXMAP_SKYBOX
-    outColor = vec4(environmentAlong(d, 0.0), 0.0);
+    outColor = vec4(finalColor(environmentAlong(d, 0.0)), 0.0);
     return;
 #else
     vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), acos(clamp(d.y, -1.0, 1.0)) / kPi);
@@ -28,6 +29,7 @@ void main() {
     uv.x += 0.002;  // sabotage (core/defects.h)
 #endif
     // Alpha 0: the background, not a surface (the tests count covered pixels by alpha).
-    outColor = vec4(frame.environment.x * textureLod(environmentImage, uv, 0.0).rgb, 0.0);
+    outColor =
+        vec4(finalColor(frame.environment.x * textureLod(environmentImage, uv, 0.0).rgb), 0.0);
 #endif
 }

@@ -6,6 +6,7 @@
 
 #include "common/bindings.glsl"
 #include "common/drawn_material.glsl"
+#include "common/final_color.glsl"
 #include "common/lighting.glsl"
 #include "common/surface_point.glsl"
 
@@ -77,5 +78,5 @@ void main() {
                                                            s.geometricNormal));
 #endif
     // Alpha 1 marks a covered pixel (the background pass and the clear leave 0).
-    outColor = vec4(color, 1.0);
+    outColor = vec4(finalColor(color), 1.0);
 }

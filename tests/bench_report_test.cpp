@@ -292,6 +292,8 @@ TEST(RenderCheck, PrintsTheErrorAgainstTheReference) {
             "' --size 48x27 --check --out '" + (dir / "check.png").string() + "'");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("check: RMSE"), std::string::npos) << r.output;
+    // The point-value layer (docs/tolerances-point-values.md).
+    EXPECT_NE(r.output.find("check: point values"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("gpu "), std::string::npos) << r.output;
     fs::remove_all(dir);
 }

@@ -30,6 +30,14 @@ struct SceneCase {
     const char* label = "";
     double wideBudgetPercent = kDefaultWideBudgetPercent;
     const char* budgetReason = "";
+    // The scene shows values above 1 (an HDR environment): they are judged unclamped, and a
+    // gain on the channels above 1 alone must fail inside them.
+    bool bright = false;
+    // The colour gain (core/defects.h, color-gain-<n>pct) the point-value layer's mean must
+    // catch: 1% where the mean's derived bound is below a 1% gain's shift of the mean; more
+    // where the covered pixels' intervals are wide, with the reason.
+    int gainPercent = 1;
+    const char* gainReason = "";
 };
 
 void PrintTo(const SceneCase& c, std::ostream* os) {
@@ -46,12 +54,14 @@ TEST_P(SceneMatchesReference, WithinTolerance) {
     auto scene = loadScene(path, c.overrides);
     ASSERT_TRUE(scene) << scene.error().message;
 
-    auto result =
-        test::compareWithReference(ctx(), compiler(), *scene, c.width, c.height, c.samplesPerAxis);
+    auto reference = test::renderReference(ctx(), *scene, c.width, c.height, c.samplesPerAxis,
+                                           RenderPath::Raster);
+    ASSERT_TRUE(reference) << reference.error().message;
+    auto result = test::compareGpuFrame(ctx(), compiler(), *scene, *reference, c.samplesPerAxis);
     ASSERT_TRUE(result) << result.error().message;
     const Frame &actual = result->actual, &expected = result->expected, &diff = result->diff;
     const CompareStats* stats = &result->stats;
-    const CompareOptions compare;
+    const CompareOptions& compare = reference->compare;
     std::printf("%s %s %dx%d k=%d\n%s\n", c.file, c.label, c.width, c.height, c.samplesPerAxis,
                 formatStats(*stats, compare).c_str());
     if (stats->failing > 0) {
@@ -79,6 +89,35 @@ TEST_P(SceneMatchesReference, WithinTolerance) {
     EXPECT_LE(widePercent, c.wideBudgetPercent)
         << "pixels judged by an interval wider than 10/255; budget " << c.wideBudgetPercent << "%"
         << (*c.budgetReason ? std::string(": ") + c.budgetReason : "");
+    // The point-value layer: the mean signed error and the RMSE against the reference's own
+    // value within their derived bounds...
+    EXPECT_TRUE(stats->point.withinBounds()) << formatPointValues(stats->point);
+    // ... and a gain on the GPU's final colour (core/defects.h) outside the mean's bound,
+    // against the same reference.
+    RendererOptions gain;
+    const std::string gainDefect = "color-gain-" + std::to_string(c.gainPercent) + "pct";
+    gain.defects = {gainDefect};
+    auto gained =
+        test::compareGpuFrame(ctx(), compiler(), *scene, *reference, c.samplesPerAxis, gain);
+    ASSERT_TRUE(gained) << gained.error().message;
+    std::printf("with %s: %s; %zu failing pixels\n", gainDefect.c_str(),
+                formatPointValues(gained->stats.point).c_str(), gained->stats.failing);
+    EXPECT_FALSE(gained->stats.point.meanWithinBound())
+        << gainDefect << " went unnoticed: " << formatPointValues(gained->stats.point)
+        << (*c.gainReason ? std::string("\n(a gain above 1%: ") + c.gainReason + ")" : "");
+    if (!c.bright) return;
+    // HDR judged unclamped: the scene's pixels above 1 are judged, and a 5% gain on the
+    // channels above 1 alone (core/defects.h) fails inside them.
+    EXPECT_GT(stats->brightPixels, 0u) << "the scene shows no value above 1";
+    RendererOptions hdr;
+    hdr.defects = {"hdr-gain-5pct"};
+    auto brighter =
+        test::compareGpuFrame(ctx(), compiler(), *scene, *reference, c.samplesPerAxis, hdr);
+    ASSERT_TRUE(brighter) << brighter.error().message;
+    std::printf("with hdr-gain-5pct: %zu failing pixels, %zu of them above 1 (of %zu)\n",
+                brighter->stats.failing, brighter->stats.brightFailing,
+                brighter->stats.brightPixels);
+    EXPECT_GT(brighter->stats.brightFailing, 0u) << "a 5% gain above 1 went unnoticed";
 }
 
 // Budgets above the default, with their reasons (measured at 320x180 when written: stripes_hard
@@ -104,6 +143,18 @@ constexpr const char* kEnvironmentCube =
     "the skybox and the reflections look up the cube, whose texels may each hold any legal "
     "lookup of the HDR panorama within the spec's atan/acos error (the background's rule), and "
     "the reflections' directions have the CTS's 10 bits for cubes";
+// Gains above 1% for the point-value layer's mean (measured at 320x180 when written: the mean's
+// bound against the shift of a 1% gain, per channel R G B, in 1/255).
+constexpr const char* kWideCovered =
+    "most covered pixels are judged by wide intervals (tile edges and the lat-long background's "
+    "atan/acos reach in environment: bound 1.22 1.16 1.11 against 0.50 0.51 0.54; the globe's "
+    "coastlines: 1.25 1.13 0.84 against 0.31 0.30 0.29; the degenerate mesh's magnified "
+    "texture: 2.34 1.66 1.69 against 0.69 0.68 0.59; envmap's reflections of the cube: 1.60 "
+    "1.51 1.40 against 0.66 0.60 0.55), so the Hoeffding bound of their mean is wider than a "
+    "1% shift";
+constexpr const char* kWideTextured =
+    "the magnified Cesium-logo texture's intervals: bound 1.02 0.66 1.07 against a 1% gain's "
+    "0.62 0.73 0.72";
 constexpr const char* kLodHull =
     "a receding high-frequency checker: the LOD interval over the 3x3 neighbourhood (the CTS's "
     "rule) spans mip levels whose texels differ strongly";
@@ -118,14 +169,27 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"default.json", 640, 360, 1}, SceneCase{"noise.json", 320, 180, 1},
         SceneCase{"marble_wood.json", 320, 180, 1},
         SceneCase{"noise_far.json", 320, 180, 1, {}, "", 0.7, kGrazingFootprint},
-        SceneCase{"environment.json", 320, 180, 1, {}, "", 30.0, kLatLongPrecision},
-        SceneCase{"globe.json", 320, 180, 1, {}, "", 15.0, kGlobe},
-        SceneCase{"boxtextured.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh},
+        SceneCase{"environment.json",
+                  320,
+                  180,
+                  1,
+                  {},
+                  "",
+                  30.0,
+                  kLatLongPrecision,
+                  true,
+                  4,
+                  kWideCovered},
+        SceneCase{"globe.json", 320, 180, 1, {}, "", 15.0, kGlobe, false, 4, kWideCovered},
+        SceneCase{
+            "boxtextured.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh, false, 2, kWideTextured},
         SceneCase{"triangles.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh},
-        SceneCase{"degenerate.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh},
+        SceneCase{
+            "degenerate.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh, false, 4, kWideCovered},
         SceneCase{"soup_flat.json", 320, 180, 1},
         SceneCase{"filtering.json", 320, 180, 1, {}, "trilinear", 20.0, kLodHull},
-        SceneCase{"envmap.json", 320, 180, 1, {}, "", 40.0, kEnvironmentCube},
+        SceneCase{
+            "envmap.json", 320, 180, 1, {}, "", 40.0, kEnvironmentCube, true, 4, kWideCovered},
         SceneCase{"filtering.json",
                   320,
                   180,

@@ -70,6 +70,21 @@ const std::vector<DefectInfo>& allDefects() {
         {"ray-differentials-zero", "TEXMAP_DEFECT_RAY_DIFFERENTIALS_ZERO",
          "the compute path's hit records carry a zero footprint (no ray differentials: every "
          "octave kept, textures at their finest level)"},
+        // The final colour (shaders/common/final_color.glsl, both paths, surfaces and
+        // background): graded gains for the point-value layer, and gains on the channels above
+        // 1 for the unclamped HDR rule (docs/tolerances-point-values.md).
+        {"color-gain-0.5pct", "TEXMAP_DEFECT_COLOR_GAIN_HALF_PERCENT",
+         "the final colour is 0.5% too bright (a gain of 1.005 on every channel)"},
+        {"color-gain-1pct", "TEXMAP_DEFECT_COLOR_GAIN_1PCT",
+         "the final colour is 1% too bright (a gain of 1.01 on every channel)"},
+        {"color-gain-2pct", "TEXMAP_DEFECT_COLOR_GAIN_2PCT",
+         "the final colour is 2% too bright (a gain of 1.02 on every channel)"},
+        {"color-gain-4pct", "TEXMAP_DEFECT_COLOR_GAIN_4PCT",
+         "the final colour is 4% too bright (a gain of 1.04 on every channel)"},
+        {"hdr-gain-2pct", "TEXMAP_DEFECT_HDR_GAIN_2PCT",
+         "final colour channels above 1 are 2% too bright (those at or below 1 are right)"},
+        {"hdr-gain-5pct", "TEXMAP_DEFECT_HDR_GAIN_5PCT",
+         "final colour channels above 1 are 5% too bright (those at or below 1 are right)"},
         {"triangle-epsilon", "TEXMAP_DEFECT_TRIANGLE_EPSILON",
          "the compute path's ray/triangle test rejects hits within 2^-20 of an edge, as an "
          "epsilon test does (rays along shared edges fall through)"},

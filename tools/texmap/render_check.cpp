@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "core/compare.h"
+
 #include "report_error.h"
 #include "report_knobs.h"
 #include "report_reference.h"
@@ -37,6 +39,19 @@ int printRenderCheck(const Args& a, const Frame& frame) {
         request.samplesPerAxis * request.samplesPerAxis,
         reference->fromCache ? "from the cache; it took" : "rendered in",
         reference->renderMs / 1000.0);
+    // The point-value layer (docs/tolerances-point-values.md): the mean signed error per channel
+    // and the RMSE against the reference's own value over the covered pixels. No bounds: the
+    // truth averages k x k samples (a frame at fewer differs from it by its own aliasing, which
+    // the sRGB encoding does not average to zero) and has no intervals; `texmap compare` against
+    // `texmap reference` and the scene tests state them.
+    auto compared = compareFrames(frame, reference->frame, CompareOptions{});
+    if (!compared) return fail("--check: " + compared.error().message);
+    const PointValueStats& p = compared->point;
+    std::printf(
+        "check: point values over %zu covered pixels: mean signed R %+.3f G %+.3f B %+.3f, "
+        "RMSE %.3f (/255 encoded; no bounds against the truth: see `texmap compare`)\n",
+        p.pixels, 255.0 * p.meanSigned[0], 255.0 * p.meanSigned[1], 255.0 * p.meanSigned[2],
+        255.0 * p.rmse);
     return 0;
 }
 
