@@ -331,7 +331,7 @@ std::string formatStats(const CompareStats& s, const CompareOptions& options) {
     char buf[1024];
     std::snprintf(buf, sizeof buf,
                   "size:                      %dx%d\n"
-                  "threshold:                 %.6f (%.2f/255, sRGB-encoded)\n"
+                  "threshold:                 %.6f (%.2f/255, sRGB-encoded, log above 1)\n"
                   "max abs error:             %.6f (%.2f/255)\n"
                   "RMSE:                      %.6f (%.3f/255)\n"
                   "PSNR:                      %.2f dB\n"

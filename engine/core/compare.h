@@ -1,6 +1,8 @@
-// Compares a rendered frame with a reference frame in the sRGB-encoded space a PNG holds, with an
-// "either side" allowance at discontinuities (silhouettes, hard texture edges, creases) where a
-// sub-pixel shift legitimately changes which side a pixel shows.
+// Compares a rendered frame with a reference frame in the sRGB-encoded space a PNG holds (continued
+// above 1, so HDR values are judged unclamped), with an "either side" allowance at discontinuities
+// (silhouettes, hard texture edges, creases) where a sub-pixel shift legitimately changes which
+// side a pixel shows; beside the per-pixel rule, a point-value layer (mean and RMSE) and width
+// caps per bound rule (docs/tolerances-point-values.md).
 #pragma once
 
 #include <cmath>
