@@ -150,7 +150,24 @@ INSTANTIATE_TEST_SUITE_P(
                      6000,  // [12686]
                      -1,
                      0,
-                     "LightConstantsFirstOnly"}),
+                     "LightConstantsFirstOnly"},
+        // HDR judged unclamped (docs/tolerances-point-values.md): the channels above 1 of the
+        // final colour 2% and 5% too bright, the sky of environment.json's background (22333
+        // pixels above 1). 2% is just over the 1.78% the threshold allows above 1.
+        SabotageCase{"hdr-gain-2pct",
+                     "environment.json",
+                     {},
+                     650,  // [1306, 1306]
+                     3,
+                     650,
+                     "HdrGain2Percent"},
+        SabotageCase{"hdr-gain-5pct",
+                     "environment.json",
+                     {},
+                     7500,  // [15411, 15411]
+                     3,
+                     7500,
+                     "HdrGain5Percent"}),
     [](const auto& param) { return std::string(param.param.label); });
 
 }  // namespace
@@ -181,6 +198,30 @@ TEST_F(SabotageControl, FarMarbleAtOffset1e6PassesWhenRebased) {
     auto result = test::compareWithReference(ctx(), compiler(), *scene, 320, 180, 1);
     ASSERT_TRUE(result) << result.error().message;
     EXPECT_EQ(result->stats.failing, 0u) << formatStats(result->stats, CompareOptions{});
+}
+
+}  // namespace
+}  // namespace texmap
+
+namespace texmap {
+namespace {
+
+// The point-value layer (docs/tolerances-point-values.md): a gain too small for any pixel to
+// leave its interval fails the mean. The finest graded gain, 0.5%, on phong.json (measured
+// |mean| / bound 1.65 in the worst-caught channel when written); 1%, 2% and 4% are asserted per
+// scene in scene_test.cpp.
+class PointValueSabotage : public test::GpuTest {};
+
+TEST_F(PointValueSabotage, HalfPercentGainFailsTheMeanOfPhong) {
+    auto scene = loadScene(std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/phong.json");
+    ASSERT_TRUE(scene) << scene.error().message;
+    RendererOptions options;
+    options.defects = {"color-gain-0.5pct"};
+    auto result = test::compareWithReference(ctx(), compiler(), *scene, 320, 180, 1, options);
+    ASSERT_TRUE(result) << result.error().message;
+    std::printf("%s\n", formatPointValues(result->stats.point).c_str());
+    EXPECT_EQ(result->stats.failing, 0u) << "no pixel is expected to see 0.5%";
+    EXPECT_FALSE(result->stats.point.meanWithinBound()) << formatPointValues(result->stats.point);
 }
 
 }  // namespace
