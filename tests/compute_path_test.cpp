@@ -70,6 +70,10 @@ const std::map<std::string, Budget> kBudgets = {
      {20.0,
       "the texture rule: at the logo's hard colour edges the LOD interval spans mip levels "
       "whose texels differ strongly (the raster path's budget for textures)"}},
+    {"boxtextured_factor.json",
+     {20.0,
+      "the texture rule on boxtextured.json's mipmapped logo, each channel scaled by the "
+      "material's baseColorFactor (the raster path's budget for textures)"}},
     {"triangles.json",
      {20.0,
       "the texture rule: at the logo's hard colour edges, repeated and mirrored over two "

@@ -183,6 +183,17 @@ INSTANTIATE_TEST_SUITE_P(
         SceneCase{"globe.json", 320, 180, 1, {}, "", 15.0, kGlobe, false, 4, kWideCovered},
         SceneCase{
             "boxtextured.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh, false, 2, kWideTextured},
+        SceneCase{"boxtextured_factor.json",
+                  320,
+                  180,
+                  1,
+                  {},
+                  "",
+                  12.0,
+                  kTexturedMesh,
+                  false,
+                  2,
+                  kWideTextured},
         SceneCase{"triangles.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh},
         SceneCase{
             "degenerate.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh, false, 4, kWideCovered},

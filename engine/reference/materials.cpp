@@ -223,6 +223,11 @@ double materialCoordinateError(const MaterialDesc& m) {
     return e && e->coordinateError ? e->coordinateError(m) : 0.0;
 }
 
+glm::dvec3 materialTexelScale(const MaterialDesc& m) {
+    const MaterialEvaluator* e = findMaterialEvaluator(m.kind);
+    return e && e->texelScale ? e->texelScale(m) : glm::dvec3(1.0);
+}
+
 namespace {
 
 // The GPU's mip chain (engine/gpu/resources.cpp): level l+1 is a linear blit of level l, which

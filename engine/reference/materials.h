@@ -84,6 +84,9 @@ TextureLookup materialTextureLookup(const MaterialDesc& m, const SurfaceHit& hit
 // The absolute error of that coordinate the GPU's arithmetic may add (its evaluator's
 // `coordinateError`; e.g. atan and acos of a spherical mapping): 0 when exact up to float.
 double materialCoordinateError(const MaterialDesc& m);
+// The factor the albedo applies to the texel per channel (its evaluator's `texelScale`; 1 when it
+// has none).
+glm::dvec3 materialTexelScale(const MaterialDesc& m);
 
 // The texture a material declared, as the GPU holds it: level 0 from the declaration's texels
 // (decoded to linear double), the rest by the GPU's blit rule (linear blits of the level above,
@@ -148,6 +151,10 @@ struct MaterialEvaluator {
     TextureLookup (*lookup)(const MaterialDesc& m, const SurfaceHit& hit,
                             const MaterialInputs& inputs) = nullptr;
     double (*coordinateError)(const MaterialDesc& m) = nullptr;
+    // Texture materials whose albedo is the texel times a per-channel factor (albedo =
+    // scale * texel.rgb, e.g. glTF's baseColorFactor): the factor (nullptr: 1, the texel itself).
+    // The bound rules scale the texel's legal range by it.
+    glm::dvec3 (*texelScale)(const MaterialDesc& m) = nullptr;
 };
 
 // nullptr for an unknown kind.

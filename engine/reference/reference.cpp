@@ -700,8 +700,13 @@ class SampleBounds {
         precision.absoluteCoordError = materialCoordinateError(m);
         const auto range =
             legalRange(*texture, s, l.coord, widenLodRange({lo, hi}, precision), precision);
-        low = glm::min(low, glm::dvec3(range.first) * centre.irradiance + centre.specular);
-        high = glm::max(high, glm::dvec3(range.second) * centre.irradiance + centre.specular);
+        // The albedo's range: the texel's times the material's factor (glTF's baseColorFactor),
+        // per channel at both ends (a factor below 0 would swap them).
+        const glm::dvec3 scale = materialTexelScale(m);
+        const glm::dvec3 albedoA = scale * glm::dvec3(range.first);
+        const glm::dvec3 albedoB = scale * glm::dvec3(range.second);
+        low = glm::min(low, glm::min(albedoA, albedoB) * centre.irradiance + centre.specular);
+        high = glm::max(high, glm::max(albedoA, albedoB) * centre.irradiance + centre.specular);
     }
 
     // The environment image seen in the background: the GPU computes the direction in float and

@@ -14,8 +14,13 @@ TextureLookup gltfLookup(const MaterialDesc&, const SurfaceHit& hit, const Mater
     return {glm::dvec3(hit.uv, 0.0), glm::dvec3(hit.dUVdx, 0.0), glm::dvec3(hit.dUVdy, 0.0)};
 }
 
+// albedo = baseColorFactor * texel: the factor scales the texel's legal range.
+glm::dvec3 gltfTexelScale(const MaterialDesc& m) {
+    return m.vector("baseColorFactor");
+}
+
 MaterialValue gltfEvaluate(const MaterialDesc& m, const SurfaceHit& hit, const MaterialInputs& in) {
-    const glm::dvec3 factor = m.vector("baseColorFactor");
+    const glm::dvec3 factor = gltfTexelScale(m);
     if (m.option("baseColorTexture") == "false") return shadingValue(factor, 0, hit);
     if (!in.texture || !in.sampler)
         return shadingValue(glm::dvec3(std::numeric_limits<double>::quiet_NaN()), 0, hit);
@@ -33,6 +38,7 @@ MaterialEvaluator gltfEvaluator() {
                         {{"baseColorTexture", {"true", "false"}}},
                         gltfEvaluate};
     e.lookup = gltfLookup;
+    e.texelScale = gltfTexelScale;
     return e;
 }
 
