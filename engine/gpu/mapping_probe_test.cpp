@@ -6,12 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "../../shaders/shared/gpu_types.h"
 #include "gpu_fixture.h"
 #include "reference/materials/mapping.h"
+#include "reference/pole_facet_points.h"
 
 namespace texmap {
 namespace {
@@ -78,6 +82,35 @@ TEST_F(GpuMapping, SphericalMatchesTheReference) {
         EXPECT_NEAR((*r)[i].y, ref.uv.y, kTolerance) << i;
     }
     EXPECT_GT(compared, 4000);
+}
+
+// The globe's facets near the mapping's poles (pole_facet_points.h): the GPU's (u, v) at a point on
+// a facet must be the exact sphere's where the camera ray meets it, within a texel of the 2048 x
+// 1024 map: the facet point stands for its direction from the centre (issue 20, part 9 (c); with
+// (z - zc) / r unnormalised, v was about two texels off). The spec's acos error (2^-11 in v, a
+// half texel) is inside that. u as in the reference's test: beyond 3 degrees of the pole.
+TEST_F(GpuMapping, PointsOnTheGlobesFacetsNearThePolesMapAsTheExactSpheres) {
+    const Mesh mesh = makeUvSphere(96, 192);
+    constexpr double kPi = std::numbers::pi;
+    const std::vector<test::PoleFacetPoint> facets = test::poleFacetPoints(
+        mesh, 10.0 * kPi / 180.0, 3.6 * glm::normalize(glm::dvec3(0.2, 0.3, 1.0)));
+    ASSERT_GT(facets.size(), 100u);
+    std::vector<glm::vec4> points;
+    for (const test::PoleFacetPoint& f : facets)
+        points.push_back(glm::vec4(glm::vec3(f.onFacet), 1e-3f));
+    auto r = probe_->evaluate({gpu::kMappingSpherical, glm::vec3(0.0f), 1.0f}, points);
+    ASSERT_TRUE(r) << r.error().message;
+    double worstV = 0.0, worstU = 0.0;
+    for (size_t i = 0; i < facets.size(); ++i) {
+        worstV = std::max(worstV, std::abs((*r)[i].y - facets[i].sphereUv.y) / test::kGlobeTexelV);
+        if (facets[i].poleDistance > 3.0 * kPi / 180.0)
+            worstU = std::max(worstU, test::wrappedDistance((*r)[i].x, facets[i].sphereUv.x) /
+                                          test::kGlobeTexelU);
+    }
+    std::printf("%zu facet points on the GPU: v off by up to %.3f texels, u by %.3f\n",
+                facets.size(), worstV, worstU);
+    EXPECT_LE(worstV, 1.0) << "texels of v";
+    EXPECT_LE(worstU, 1.0) << "texels of u";
 }
 
 }  // namespace

@@ -4,8 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+
+#include "core/mesh.h"
+#include "pole_facet_points.h"
 
 namespace texmap::reference {
 namespace {
@@ -85,6 +90,33 @@ TEST(CylindricalAndPlanarUv, AgainstTheBox) {
     EXPECT_NEAR(p.uv.y, 0.75, 1e-15);
     EXPECT_NEAR(p.dx.x, 0.1, 1e-15);
     EXPECT_NEAR(p.dy.y, 0.1, 1e-15);
+}
+
+// The globe's mesh (96 rings, 192 segments) near the mapping's poles: a point on a facet lies
+// inside the sphere, and the lecture's formula is for a point on it; the point stands for its
+// direction from the centre. So its (u, v) must be the exact sphere's where the same camera ray
+// meets it (pole_facet_points.h, computed without the code under test), within a texel of the
+// globe's 2048 x 1024 map. With theta = acos((z - zc) / r) unnormalised, v was up to about two
+// texels off there (issue 20, part 9 (c)). u: within a texel where the facet point's direction and
+// the ray's hit are apart by less than a texel's width of arc, i.e. everywhere beyond 3 degrees of
+// the pole (nearer, a texel of u is a shorter arc than the facets' own depth below the sphere).
+TEST(SphericalUv, PointsOnTheGlobesFacetsNearThePolesMapAsTheExactSpheres) {
+    const Mesh mesh = makeUvSphere(96, 192);
+    const std::vector<test::PoleFacetPoint> points = test::poleFacetPoints(
+        mesh, 10.0 * kPi / 180.0, 3.6 * glm::normalize(glm::dvec3(0.2, 0.3, 1.0)));
+    ASSERT_GT(points.size(), 100u);
+    double worstV = 0.0, worstU = 0.0;
+    for (const test::PoleFacetPoint& p : points) {
+        const MappedUv m = sphericalUv(p.onFacet, kDx, kDy, kZero, 1.0);
+        worstV = std::max(worstV, std::abs(m.uv.y - p.sphereUv.y) / test::kGlobeTexelV);
+        if (p.poleDistance > 3.0 * kPi / 180.0)
+            worstU =
+                std::max(worstU, test::wrappedDistance(m.uv.x, p.sphereUv.x) / test::kGlobeTexelU);
+    }
+    std::printf("%zu facet points: v off by up to %.3f texels, u by %.3f\n", points.size(), worstV,
+                worstU);
+    EXPECT_LE(worstV, 1.0) << "texels of v";
+    EXPECT_LE(worstU, 1.0) << "texels of u";
 }
 
 }  // namespace

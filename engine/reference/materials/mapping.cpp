@@ -27,14 +27,24 @@ void azimuth(const glm::dvec3& d, const glm::dvec3& dpx, const glm::dvec3& dpy, 
 
 MappedUv sphericalUv(const glm::dvec3& p, const glm::dvec3& dpx, const glm::dvec3& dpy,
                      const glm::dvec3& c, double r) {
-    MappedUv m;
+    // The formula is for a point on the sphere; a point off it (on a tessellated sphere's facet)
+    // stands for its direction from the centre: n = (p - c) / |p - c|, on the unit sphere, with
+    // dn = (dp - n (n . dp)) / |p - c| (the normalisation's derivative). |p - c| is kept at least
+    // 1e-12 r (the centre itself has no direction).
     const glm::dvec3 d = p - c;
-    azimuth(d, dpx, dpy, r * r, m);
-    const double theta = std::acos(std::clamp(d.z / r, -1.0, 1.0));
+    const double length = std::max(glm::length(d), kPoleGuard * r);
+    const glm::dvec3 n = d / length;
+    const auto directionStep = [&](const glm::dvec3& dp) {
+        return (dp - n * glm::dot(n, dp)) / length;
+    };
+    const glm::dvec3 dnx = directionStep(dpx), dny = directionStep(dpy);
+    MappedUv m;
+    azimuth(n, dnx, dny, 1.0, m);
+    const double theta = std::acos(std::clamp(n.z, -1.0, 1.0));
     m.uv.y = (kPi - theta) / kPi;
-    const double sinTheta = std::sqrt(std::max(r * r - d.z * d.z, kPoleGuard * r * r));
-    m.dx.y = dpx.z / (kPi * sinTheta);
-    m.dy.y = dpy.z / (kPi * sinTheta);
+    const double sinTheta = std::sqrt(std::max(1.0 - n.z * n.z, kPoleGuard));
+    m.dx.y = dnx.z / (kPi * sinTheta);
+    m.dy.y = dny.z / (kPi * sinTheta);
     return m;
 }
 
