@@ -194,6 +194,7 @@ INSTANTIATE_TEST_SUITE_P(
                   false,
                   2,
                   kWideTextured},
+        SceneCase{"engine.json", 320, 180, 1},
         SceneCase{"triangles.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh},
         SceneCase{
             "degenerate.json", 320, 180, 1, {}, "", 12.0, kTexturedMesh, false, 4, kWideCovered},

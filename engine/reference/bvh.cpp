@@ -1,7 +1,9 @@
 #include "bvh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <utility>
 
@@ -197,6 +199,65 @@ std::optional<RayHit> Bvh::intersect(const glm::dvec3& origin, const glm::dvec3&
         }
     }
     return best;
+}
+
+// A box misses a half-space when even its corner farthest along the normal lies outside.
+std::vector<BvhTriangle> Bvh::trianglesNear(const std::vector<HalfSpace>& region) const {
+    std::vector<BvhTriangle> out;
+    if (nodes_.empty()) return out;
+    const auto meets = [&](const Node& node) {
+        for (const HalfSpace& h : region) {
+            const glm::dvec3 farthest(h.normal.x > 0.0 ? node.hi.x : node.lo.x,
+                                      h.normal.y > 0.0 ? node.hi.y : node.lo.y,
+                                      h.normal.z > 0.0 ? node.hi.z : node.lo.z);
+            if (glm::dot(h.normal, farthest) < h.offset) return false;
+        }
+        return true;
+    };
+    uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        if (!meets(node)) continue;
+        if (node.count > 0) {
+            out.insert(out.end(), triangles_.begin() + node.first,
+                       triangles_.begin() + node.first + node.count);
+        } else {
+            stack[top++] = node.first + 1;
+            stack[top++] = node.first;
+        }
+    }
+    return out;
+}
+
+std::vector<std::vector<uint8_t>> openEdgeMasks(const std::vector<BvhTriangle>& triangles,
+                                                size_t objectCount) {
+    using Point = std::array<double, 3>;
+    using Edge = std::pair<Point, Point>;
+    const auto edge = [](const glm::dvec3& a, const glm::dvec3& b) {
+        Point p{a.x, a.y, a.z}, q{b.x, b.y, b.z};
+        if (q < p) std::swap(p, q);
+        return Edge{p, q};
+    };
+    const auto corners = [](const BvhTriangle& t) {
+        return std::array<glm::dvec3, 3>{t.v0, t.v1, t.v2};
+    };
+    std::map<Edge, uint32_t> uses;
+    std::vector<std::vector<uint8_t>> masks(objectCount);
+    for (const BvhTriangle& t : triangles) {
+        const auto v = corners(t);
+        for (int e = 0; e < 3; ++e) ++uses[edge(v[size_t(e)], v[size_t(e + 1) % 3])];
+        std::vector<uint8_t>& m = masks[t.object];
+        if (m.size() <= t.triangle) m.resize(size_t(t.triangle) + 1, 0);
+    }
+    for (const BvhTriangle& t : triangles) {
+        const auto v = corners(t);
+        for (int e = 0; e < 3; ++e)
+            if (uses[edge(v[size_t(e)], v[size_t(e + 1) % 3])] == 1)
+                masks[t.object][t.triangle] |= uint8_t(1u << e);
+    }
+    return masks;
 }
 
 }  // namespace texmap::reference

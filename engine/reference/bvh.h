@@ -33,6 +33,14 @@ std::optional<RayHit> intersectTriangle(const glm::dvec3& origin, const glm::dve
 // True when the triangle has (numerically) no area, so it can never be hit meaningfully.
 bool isDegenerate(const glm::dvec3& v0, const glm::dvec3& v1, const glm::dvec3& v2);
 
+// Per object (indexed by BvhTriangle::object, objectCount of them) and triangle (by
+// BvhTriangle::triangle): bit e set when the triangle's edge e (corner e to corner (e + 1) mod 3:
+// v0-v1, v1-v2, v2-v0) is open, i.e. no other triangle in `triangles` has an edge with the same
+// two endpoints (bit-identical world coordinates, either order): a mesh's boundary, or one side of
+// a T-junction.
+std::vector<std::vector<uint8_t>> openEdgeMasks(const std::vector<BvhTriangle>& triangles,
+                                                size_t objectCount);
+
 class Bvh {
   public:
     // Degenerate triangles are dropped here.
@@ -42,6 +50,16 @@ class Bvh {
     // triangle), so the answer does not depend on the tree's layout or traversal order.
     std::optional<RayHit> intersect(const glm::dvec3& origin, const glm::dvec3& direction,
                                     double tMin, double tMax) const;
+
+    // A half-space {p : dot(normal, p) >= offset}.
+    struct HalfSpace {
+        glm::dvec3 normal{0.0};
+        double offset = 0.0;
+    };
+    // Every triangle in a leaf whose box meets each of the half-spaces: a superset of the
+    // triangles that meet their intersection (a pyramid of camera rays, say), for the caller to
+    // test one by one.
+    std::vector<BvhTriangle> trianglesNear(const std::vector<HalfSpace>& region) const;
 
     size_t triangleCount() const { return triangles_.size(); }
 

@@ -200,6 +200,7 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
             triangles.push_back(tri);
         }
     }
+    tracer.openEdges_ = openEdgeMasks(triangles, scene.objects.size());
     tracer.bvh_ = std::make_shared<const Bvh>(std::move(triangles));
     tracer.materialContext_ = materialContext;
     tracer.bumpTextures_ = bumpTextures;
@@ -222,6 +223,12 @@ RayDifferential Tracer::rayDifferential(double px, double py, int width, int hei
 Sample Tracer::trace(double px, double py, int width, int height, int samplesPerAxis) const {
     const RayDifferential differential = rayDifferential(px, py, width, height, samplesPerAxis);
     return traceDirection(rayDirection(px, py, width, height), &differential);
+}
+
+Sample Tracer::traceBehind(double px, double py, int width, int height, int samplesPerAxis,
+                           double depth) const {
+    const RayDifferential differential = rayDifferential(px, py, width, height, samplesPerAxis);
+    return shade(rayDirection(px, py, width, height), &differential, nullptr, depth * (1.0 + 1e-9));
 }
 
 glm::dvec3 Tracer::background(const glm::dvec3& direction) const {
@@ -263,7 +270,7 @@ Sample Tracer::traceDirection(const glm::dvec3& direction,
 std::optional<std::pair<double, double>> Tracer::footprintInterval(double px, double py, int width,
                                                                    int height, int k) const {
     const glm::dvec3 centre = rayDirection(px, py, width, height);
-    const std::optional<RayHit> hit = closestHit(centre);
+    const std::optional<RayHit> hit = closestHit(centre, camera_.nearPlane);
     if (!hit) return std::nullopt;
     const Object& object = objects_[hit->object];
     const Mesh& mesh = hitMesh(*hit);
@@ -299,9 +306,9 @@ std::optional<std::pair<double, double>> Tracer::footprintInterval(double px, do
 }
 
 Sample Tracer::shade(const glm::dvec3& direction, const RayDifferential* differential,
-                     const double* objectFootprint) const {
+                     const double* objectFootprint, double tMin) const {
     Sample sample;
-    const std::optional<RayHit> hit = closestHit(direction);
+    const std::optional<RayHit> hit = closestHit(direction, tMin < 0.0 ? camera_.nearPlane : tMin);
     if (!hit) {
         sample.color = background(direction);
         return sample;
@@ -485,9 +492,11 @@ LightingTerms Tracer::shadingTerms(const Object& object, const RayHit& hit, cons
 namespace {
 
 // Frame::lower/upper: at pixels whose 3x3 neighbourhood holds more than one region id, the
-// per-channel extremes over each sample and the 8 points at +-delta around it (delta in the
-// sample grid's own pixels, so the bound follows the GPU's k-times larger render), averaged over
-// the k*k samples as the pixel value is; elsewhere the pixel value itself.
+// per-channel extremes over each sample, the 8 points at +-delta around it (delta in the sample
+// grid's own pixels, so the bound follows the GPU's k-times larger render) and one point inside
+// each triangle that meets the square of half-size delta around it (Tracer::coveringPositions:
+// the triangles the rasterizer's vertex snapping lets cover the sample), averaged over the k*k
+// samples as the pixel value is; elsewhere the pixel value itself.
 void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int threads) {
     const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
     const double delta = options.positionTolerance / k;
@@ -508,14 +517,26 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
             for (int j = 0; j < k; ++j)
                 for (int i = 0; i < k; ++i) {
                     glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+                    const double sx = x + (i + 0.5) / k, sy = y + (j + 0.5) / k;
+                    const auto add = [&](const glm::dvec3& c) {
+                        low = glm::min(low, c);
+                        high = glm::max(high, c);
+                    };
+                    const auto include = [&](double px, double py) {
+                        const Sample s = tracer.trace(px, py, width, height, k);
+                        add(s.color);
+                        // A crack along an open edge of the hit's triangle: what lies behind.
+                        if (s.hit &&
+                            tracer.openEdgeNear(s.object, s.triangle, sx, sy, width, height, delta))
+                            add(tracer.traceBehind(px, py, width, height, k, s.depth).color);
+                    };
                     for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx) {
-                            const double px = x + (i + 0.5) / k + dx * delta;
-                            const double py = y + (j + 0.5) / k + dy * delta;
-                            const glm::dvec3 c = tracer.trace(px, py, width, height, k).color;
-                            low = glm::min(low, c);
-                            high = glm::max(high, c);
-                        }
+                        for (int dx = -1; dx <= 1; ++dx) include(sx + dx * delta, sy + dy * delta);
+                    // Every triangle that may cover the sample within delta (a sliver may pass
+                    // between the 9 points): a ray inside its part of the square.
+                    for (const glm::dvec2& q :
+                         tracer.coveringPositions(sx, sy, width, height, delta))
+                        include(q.x, q.y);
                     lowSum += low;
                     highSum += high;
                 }

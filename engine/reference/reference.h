@@ -144,6 +144,23 @@ class Tracer {
     std::optional<std::pair<double, double>> footprintInterval(double px, double py, int width,
                                                                int height,
                                                                int samplesPerAxis) const;
+    // Positions inside the image square [px - h, px + h] x [py - h, py + h], one per triangle
+    // whose projection meets the square (clipped at the near plane): the mean of the corners of
+    // that triangle's part of the square, so a ray there meets the triangle however thin it is.
+    // The position rule's own samples (a 3x3 grid over the square) can miss a sliver that the
+    // rasterizer's vertex snapping lets cover the sample (tracer_coverage.cpp).
+    std::vector<glm::dvec2> coveringPositions(double px, double py, int width, int height,
+                                              double h) const;
+    // Whether the hit's triangle has an open edge (one no other triangle of the scene shares,
+    // endpoint for endpoint: a mesh boundary or a T-junction) whose projection meets that square:
+    // there the rasterizer's vertex snapping may open a crack through which the surface behind
+    // shows (tracer_coverage.cpp). False for exact shapes.
+    bool openEdgeNear(uint32_t object, uint32_t triangle, double px, double py, int width,
+                      int height, double h) const;
+    // As trace, but what the ray sees beyond view depth `depth` (the next surface behind a hit
+    // there; a relative 1e-9 beyond it, so the hit's own coplanar neighbours are not it).
+    Sample traceBehind(double px, double py, int width, int height, int samplesPerAxis,
+                       double depth) const;
     const MaterialContext& materialContext() const { return *materialContext_; }
     // The environment cube (environment_cube.h), or null when the scene reflects nothing.
     const Texture* environmentCube() const { return environmentCube_.get(); }
@@ -162,14 +179,15 @@ class Tracer {
     // The nearest hit along the camera ray `direction`: the BVH's triangles and, with exact
     // shapes, the spheres and planes (exact_shapes.h, tracer_hits.cpp); an exact hit is the
     // triangle 0 of its tangent triangle, at barycentric (1, 0, 0).
-    std::optional<RayHit> closestHit(const glm::dvec3& direction) const;
+    std::optional<RayHit> closestHit(const glm::dvec3& direction, double tMin) const;
     // The mesh whose triangle a hit names: the object's, or for an exact shape the tangent
     // triangle of this thread's last closestHit.
     const Mesh& hitMesh(const RayHit& hit) const;
 
     Tracer() = default;
+    // tMin: the nearest view depth seen (< 0: the near plane).
     Sample shade(const glm::dvec3& direction, const RayDifferential* differential,
-                 const double* objectFootprint) const;
+                 const double* objectFootprint, double tMin = -1.0) const;
     glm::dvec3 background(const glm::dvec3& direction) const;
     // The material's normal `normal` bumped by its surface options (unchanged without a bump).
     glm::dvec3 bumpedShadingNormal(const Object& object, const RayHit& hit,
@@ -189,6 +207,9 @@ class Tracer {
     Environment environment_;
     const Frame* environmentImage_ = nullptr;  // set only when the scene uses one
     std::shared_ptr<const Bvh> bvh_;
+    // Per object and triangle: bit e set when edge e (corner e to corner e + 1) is open
+    // (openEdgeNear); filled from the BVH's world-space triangles.
+    std::vector<std::vector<uint8_t>> openEdges_;
     std::vector<uint32_t> exactObjects_;  // objects intersected as exact shapes
     std::shared_ptr<const MaterialContext> materialContext_;
     std::shared_ptr<const BumpTextures> bumpTextures_;

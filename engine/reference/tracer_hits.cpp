@@ -22,9 +22,9 @@ Options computePathOptions(Options options) {
     return options;
 }
 
-std::optional<RayHit> Tracer::closestHit(const glm::dvec3& direction) const {
+std::optional<RayHit> Tracer::closestHit(const glm::dvec3& direction, double tMin) const {
     std::optional<RayHit> hit =
-        bvh_->intersect(camera_.position, direction, camera_.nearPlane, camera_.farPlane);
+        bvh_->intersect(camera_.position, direction, tMin, camera_.farPlane);
     uint32_t exactObject = std::numeric_limits<uint32_t>::max();
     glm::dvec3 exactPoint(0.0);  // object space
     for (uint32_t o : exactObjects_) {
@@ -33,8 +33,7 @@ std::optional<RayHit> Tracer::closestHit(const glm::dvec3& direction) const {
         const glm::dvec3 origin = glm::dvec3(toObject * glm::dvec4(camera_.position, 1.0));
         const glm::dvec3 d = object.inverseLinear * direction;
         const double tMax = hit ? hit->t : camera_.farPlane;
-        const std::optional<double> t =
-            intersectShape(object.exact, origin, d, camera_.nearPlane, tMax);
+        const std::optional<double> t = intersectShape(object.exact, origin, d, tMin, tMax);
         if (!t || (hit && *t == hit->t && hit->object < o)) continue;
         hit = RayHit{*t, glm::dvec3(1.0, 0.0, 0.0), o, 0};
         exactObject = o;
