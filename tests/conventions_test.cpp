@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/mesh.h"
 #include "core/scene.h"
 #include "gpu/capture.h"
 #include "gpu/render_path.h"
@@ -173,6 +175,239 @@ INSTANTIATE_TEST_SUITE_P(
                       GlobeCase{"east_mirrored", "[-90, 0, 0]", "[-1, 1]", "[0.5, 0]", true},
                       // Greenwich: uvOffset 0.52 (Greenwich 7.2 degrees, five texels of 256, off).
                       GlobeCase{"greenwich_shifted", "[-90, 0, 0]", "[1, 1]", "[0.52, 0]", true}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// --- glTF's UV origin ------------------------------------------------------------------------
+//
+// glTF 2.0, "Texture coordinates": "the origin of the UV coordinates (0, 0) corresponds to the
+// upper left corner of a texture image". The model (tools/make_uv_origin_model.py) is the quad
+// [-1, 1]^2 at z = 0 with UV (0, 0) at its top-left corner, (1, 0) top-right, (0, 1) bottom-left,
+// (1, 1) bottom-right, and a 2x2 base-colour image red, green (top row), blue, white (bottom row),
+// NEAREST: seen from +z (up +y), the quad's top-left quarter is red, top-right green, bottom-left
+// blue, bottom-right white. Unlit (ambient 1, no lights), the sRGB-decoded 0 and 255 are 0 and 1.
+const int kQuadSize = 64;
+
+const char* kUvOriginScene = R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0], "fov": 45},
+  "objects": [{"name": "quad", "mesh": {"gltf": "../models/UvOrigin-glTF/UvOrigin.gltf"},
+               "material": "model"}],
+  "lights": [], "ambient": [1, 1, 1], "environment": {"color": [0, 0, 0]}})";
+
+// The quad's corner (sx, sy) = (-1 or 1, -1 or 1) seen at pixel centres: a pinhole at z = 4 with a
+// 45 degree vertical field of view puts world (x, y, 0) at pixel x_p = 32 (1 + x / (4 tan 22.5)),
+// y_p = 32 (1 - y / (4 tan 22.5)); the pixels whose centres lie inside the quarter by at least one
+// pixel.
+struct Quarter {
+    const char* name;
+    double x0, x1, y0, y1;  // world
+    glm::vec3 colour;
+};
+const Quarter kQuarters[] = {{"top-left", -1, 0, 0, 1, {1, 0, 0}},
+                             {"top-right", 0, 1, 0, 1, {0, 1, 0}},
+                             {"bottom-left", -1, 0, -1, 0, {0, 0, 1}},
+                             {"bottom-right", 0, 1, -1, 0, {1, 1, 1}}};
+
+// Wrong quarters: those whose pixels are not all their colour (within 1/255).
+int wrongQuarters(const Frame& frame, std::string& what) {
+    const double k = 4.0 * std::tan(22.5 * kPi / 180.0);
+    const auto pixel = [&](double world, bool vertical) {
+        return 0.5 * kQuadSize * (1.0 + (vertical ? -world : world) / k);
+    };
+    int wrong = 0;
+    for (const Quarter& q : kQuarters) {
+        size_t bad = 0, seen = 0;
+        for (int y = 0; y < kQuadSize; ++y)
+            for (int x = 0; x < kQuadSize; ++x) {
+                const double cx = x + 0.5, cy = y + 0.5;
+                if (cx < pixel(q.x0, false) + 1 || cx > pixel(q.x1, false) - 1 ||
+                    cy < pixel(q.y1, true) + 1 || cy > pixel(q.y0, true) - 1)
+                    continue;
+                ++seen;
+                const glm::vec4 c = frame.rgba[size_t(y) * kQuadSize + x];
+                if (glm::any(glm::greaterThan(glm::abs(glm::vec3(c) - q.colour),
+                                              glm::vec3(1.0f / 255.0f))))
+                    ++bad;
+            }
+        if (seen == 0 || bad > 0) {
+            ++wrong;
+            what += std::string(" ") + q.name + " (" + std::to_string(bad) + " of " +
+                    std::to_string(seen) + ")";
+        }
+    }
+    return wrong;
+}
+
+struct UvCase {
+    const char* name;
+    bool flipV, mirrorU;  // the sabotage: applied to the loaded mesh's UVs, so both renderers
+};
+
+void PrintTo(const UvCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class GltfUvOrigin : public test::GpuTest, public ::testing::WithParamInterface<UvCase> {};
+
+TEST_P(GltfUvOrigin, TheQuadsCornersShowTheImagesCorners) {
+    const UvCase& c = GetParam();
+    auto scene = parseScene(kUvOriginScene, test::scenePath("conventions_uv_origin.json"));
+    ASSERT_TRUE(scene) << scene.error().message;
+    // The sabotage, in the scene both renderers read: the OpenGL-style origin (v -> 1 - v) or a
+    // mirrored u, as a loader with the wrong convention would make.
+    for (SceneObject& o : scene->objects) {
+        Mesh m = *o.mesh;
+        for (glm::vec2& uv : m.uvs) {
+            if (c.flipV) uv.y = 1.0f - uv.y;
+            if (c.mirrorU) uv.x = 1.0f - uv.x;
+        }
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+    }
+    std::vector<std::pair<std::string, Frame>> frames;
+    for (RenderPath path : {RenderPath::Raster, RenderPath::Compute}) {
+        RendererOptions options;
+        options.path = path;
+        auto renderer = Renderer::create(ctx(), compiler(), *scene, options);
+        ASSERT_TRUE(renderer) << renderer.error().message;
+        auto frame = captureFrame(**renderer, {kQuadSize, kQuadSize, 1});
+        ASSERT_TRUE(frame) << frame.error().message;
+        frames.emplace_back(path == RenderPath::Raster ? "gpu raster" : "gpu compute",
+                            std::move(frame).value());
+    }
+    auto reference =
+        reference::render(*scene, test::referenceOptions(ctx(), kQuadSize, kQuadSize, 1));
+    ASSERT_TRUE(reference) << reference.error().message;
+    frames.emplace_back("reference", std::move(reference).value());
+    for (const auto& [who, frame] : frames) {
+        std::string what;
+        const int wrong = wrongQuarters(frame, what);
+        std::printf("uv origin %s, %s: %d wrong quarters%s\n", c.name, who.c_str(), wrong,
+                    what.c_str());
+        if (!c.flipV && !c.mirrorU)
+            EXPECT_EQ(wrong, 0) << who << ":" << what;
+        else
+            EXPECT_EQ(wrong, 4) << who << " under the sabotage:" << what;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Quad, GltfUvOrigin,
+                         ::testing::Values(UvCase{"as_specified", false, false},
+                                           UvCase{"v_flipped", true, false},
+                                           UvCase{"u_mirrored", false, true}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+// --- glTF's wrap modes -----------------------------------------------------------------------
+//
+// glTF 2.0, samplers: wrapS/wrapT 10497 REPEAT, 33648 MIRRORED_REPEAT, 33071 CLAMP_TO_EDGE, the
+// GL names of Vulkan's VK_SAMPLER_ADDRESS_MODE_REPEAT, _MIRRORED_REPEAT and _CLAMP_TO_EDGE
+// (Vulkan, "Wrapping Operation"; for NEAREST the texel index i = floor(2 u) of the 2x2 image):
+//   repeat: i mod 2;  mirrored repeat: (i mod 4) in 0, 1, 2, 3 -> 0, 1, 1, 0;  clamp: clamp(i, 0,
+//   1).
+// The models (tools/make_uv_origin_model.py) are the UV-origin quad with UVs from (-1, -1) at the
+// top-left to (2, 2) at the bottom-right: 6 x 6 cells of one texel each, cell (a, b) (column a
+// from the left, row b from the top) at u = -1 + (a + 0.5) / 2, v = -1 + (b + 0.5) / 2, so
+// i = a - 2, j = b - 2; its centre is at world x = -1 + (a + 0.5) / 3, y = 1 - (b + 0.5) / 3.
+int wrapIndex(int i, const std::string& mode) {
+    if (mode == "repeat") return ((i % 2) + 2) % 2;
+    if (mode == "mirror") {
+        const int m = ((i % 4) + 4) % 4;
+        return m == 0 || m == 3 ? 0 : 1;
+    }
+    return std::clamp(i, 0, 1);
+}
+
+// The 2x2 image: row 0 red, green; row 1 blue, white.
+glm::vec3 cornerTexel(int i, int j) {
+    const glm::vec3 texels[2][2] = {{{1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {1, 1, 1}}};
+    return texels[j][i];
+}
+
+const int kWrapSize = 96;
+
+// Cells whose centre pixel and its 4 neighbours are not all the expected texel (within 1/255).
+int wrongCells(const Frame& frame, const std::string& mode) {
+    const double k = 4.0 * std::tan(22.5 * kPi / 180.0);
+    int wrong = 0;
+    for (int b = 0; b < 6; ++b)
+        for (int a = 0; a < 6; ++a) {
+            const double x = -1.0 + (a + 0.5) / 3.0, y = 1.0 - (b + 0.5) / 3.0;
+            const int px = int(std::floor(0.5 * kWrapSize * (1.0 + x / k)));
+            const int py = int(std::floor(0.5 * kWrapSize * (1.0 - y / k)));
+            const glm::vec3 want = cornerTexel(wrapIndex(a - 2, mode), wrapIndex(b - 2, mode));
+            bool ok = true;
+            for (const glm::ivec2 d : {glm::ivec2(0, 0), glm::ivec2(1, 0), glm::ivec2(-1, 0),
+                                       glm::ivec2(0, 1), glm::ivec2(0, -1)}) {
+                const glm::vec4 c = frame.rgba[size_t(py + d.y) * kWrapSize + size_t(px + d.x)];
+                ok = ok && !glm::any(glm::greaterThan(glm::abs(glm::vec3(c) - want),
+                                                      glm::vec3(1.0f / 255.0f)));
+            }
+            wrong += ok ? 0 : 1;
+        }
+    return wrong;
+}
+
+struct WrapCase {
+    const char* name;
+    const char* model;    // UvOrigin-glTF/<model>
+    const char* mode;     // the spec's meaning of its wrapS/wrapT, as texmap names it
+    const char* swapped;  // "": as loaded; else the sabotage: the desc's wrap set to this
+};
+
+void PrintTo(const WrapCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class GltfWrapModes : public test::GpuTest, public ::testing::WithParamInterface<WrapCase> {};
+
+TEST_P(GltfWrapModes, CellsShowTheWrappedTexels) {
+    const WrapCase& c = GetParam();
+    const std::string json =
+        std::string(R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0], "fov": 45},
+      "objects": [{"name": "quad", "mesh": {"gltf": "../models/UvOrigin-glTF/)") +
+        c.model + R"("}, "material": "model"}],
+      "lights": [], "ambient": [1, 1, 1], "environment": {"color": [0, 0, 0]}})";
+    auto scene = parseScene(json, test::scenePath("conventions_wrap.json"));
+    ASSERT_TRUE(scene) << scene.error().message;
+    // The sabotage, in the material both renderers read: the loader's mapping of the glTF
+    // sampler confused (one mode for another).
+    if (*c.swapped)
+        for (MaterialDesc& m : scene->materials)
+            if (m.kind == "gltf") m.options["wrapU"] = m.options["wrapV"] = c.swapped;
+    std::vector<std::pair<std::string, Frame>> frames;
+    for (RenderPath path : {RenderPath::Raster, RenderPath::Compute}) {
+        RendererOptions options;
+        options.path = path;
+        auto renderer = Renderer::create(ctx(), compiler(), *scene, options);
+        ASSERT_TRUE(renderer) << renderer.error().message;
+        auto frame = captureFrame(**renderer, {kWrapSize, kWrapSize, 1});
+        ASSERT_TRUE(frame) << frame.error().message;
+        frames.emplace_back(path == RenderPath::Raster ? "gpu raster" : "gpu compute",
+                            std::move(frame).value());
+    }
+    auto reference =
+        reference::render(*scene, test::referenceOptions(ctx(), kWrapSize, kWrapSize, 1));
+    ASSERT_TRUE(reference) << reference.error().message;
+    frames.emplace_back("reference", std::move(reference).value());
+    for (const auto& [who, frame] : frames) {
+        const int wrong = wrongCells(frame, c.mode);
+        std::printf("wrap %s, %s: %d of 36 cells wrong\n", c.name, who.c_str(), wrong);
+        if (!*c.swapped)
+            EXPECT_EQ(wrong, 0) << who;
+        else
+            EXPECT_GE(wrong, 20) << who << " under the sabotage";
+    }
+}
+
+// Under each swap at least 20 of the 36 cells differ, counted by hand over i = -2..3 per axis:
+// repeat gives 0 1 0 1 0 1, mirrored repeat 1 0 0 1 1 0, clamp 0 0 0 1 1 1. Repeat and mirror
+// agree on 2 of the 6 indices, so 36 - 2 * 2 = 32 cells differ; clamp and repeat on 4, so
+// 36 - 4 * 4 = 20.
+INSTANTIATE_TEST_SUITE_P(
+    Quad, GltfWrapModes,
+    ::testing::Values(WrapCase{"repeat", "WrapRepeat.gltf", "repeat", ""},
+                      WrapCase{"mirrored_repeat", "WrapMirror.gltf", "mirror", ""},
+                      WrapCase{"clamp_to_edge", "WrapClamp.gltf", "clamp", ""},
+                      WrapCase{"repeat_read_as_mirror", "WrapRepeat.gltf", "repeat", "mirror"},
+                      WrapCase{"mirror_read_as_repeat", "WrapMirror.gltf", "mirror", "repeat"},
+                      WrapCase{"clamp_read_as_repeat", "WrapClamp.gltf", "clamp", "repeat"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
