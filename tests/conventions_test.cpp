@@ -207,7 +207,7 @@ const Quarter kQuarters[] = {{"top-left", -1, 0, 0, 1, {1, 0, 0}},
                              {"bottom-right", 0, 1, -1, 0, {1, 1, 1}}};
 
 // Wrong quarters: those whose pixels are not all their colour (within 1/255).
-int wrongQuarters(const Frame& frame, std::string& what) {
+int wrongQuarters(const Frame& frame, std::string& what, const glm::vec3 (*expected)[4] = nullptr) {
     const double k = 4.0 * std::tan(22.5 * kPi / 180.0);
     const auto pixel = [&](double world, bool vertical) {
         return 0.5 * kQuadSize * (1.0 + (vertical ? -world : world) / k);
@@ -223,8 +223,9 @@ int wrongQuarters(const Frame& frame, std::string& what) {
                     continue;
                 ++seen;
                 const glm::vec4 c = frame.rgba[size_t(y) * kQuadSize + x];
-                if (glm::any(glm::greaterThan(glm::abs(glm::vec3(c) - q.colour),
-                                              glm::vec3(1.0f / 255.0f))))
+                const glm::vec3 want = expected ? (*expected)[&q - kQuarters] : q.colour;
+                if (glm::any(
+                        glm::greaterThan(glm::abs(glm::vec3(c) - want), glm::vec3(1.0f / 255.0f))))
                     ++bad;
             }
         if (seen == 0 || bad > 0) {
@@ -409,6 +410,82 @@ INSTANTIATE_TEST_SUITE_P(
                       WrapCase{"mirror_read_as_repeat", "WrapMirror.gltf", "mirror", "repeat"},
                       WrapCase{"clamp_read_as_repeat", "WrapClamp.gltf", "clamp", "repeat"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// --- KHR_texture_transform --------------------------------------------------------------------
+//
+// KHR_texture_transform (README, "Overview"): uvTransformed = (T * R * S) * (uv, 1), with T the
+// offset's translation, R the rotation, S the scale: the scale first, the offset last.
+// TextureTransform.gltf is the UV-origin quad with offset [0.5, 0] and scale [0.5, 1] (no
+// rotation): u' = 0.5 u + 0.5, v' = v. The left quarters (u in [0, 0.5]) read u' in [0.5, 0.75]
+// and the right ones [0.75, 1]: column 1 of the 2x2 image on both; rows as without the
+// transform. So green top-left and top-right, white bottom-left and bottom-right.
+// The sabotages remap the loaded (transformed) UVs w = M uv to what a wrong implementation makes
+// of the file's uv = M^-1 w: the extension ignored (uv itself: red, green, blue, white), or the
+// offset applied before the scale (S * T: u' = 0.5 (u + 0.5), the left quarters in column 0).
+const glm::vec3 kTransformed[4] = {{0, 1, 0}, {0, 1, 0}, {1, 1, 1}, {1, 1, 1}};
+
+struct TransformCase {
+    const char* name;
+    int sabotage;  // 0 none, 1 the extension ignored, 2 offset before scale
+    int wrongQuarters;
+};
+
+void PrintTo(const TransformCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class GltfTextureTransform : public test::GpuTest,
+                             public ::testing::WithParamInterface<TransformCase> {};
+
+TEST_P(GltfTextureTransform, OffsetAfterScaleAsTheExtensionsMatrix) {
+    const TransformCase& c = GetParam();
+    const std::string json =
+        R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0], "fov": 45},
+      "objects": [{"name": "quad", "mesh": {"gltf": "../models/UvOrigin-glTF/TextureTransform.gltf"},
+                   "material": "model"}],
+      "lights": [], "ambient": [1, 1, 1], "environment": {"color": [0, 0, 0]}})";
+    auto scene = parseScene(json, test::scenePath("conventions_transform.json"));
+    ASSERT_TRUE(scene) << scene.error().message;
+    for (SceneObject& o : scene->objects) {
+        Mesh m = *o.mesh;
+        for (glm::vec2& w : m.uvs) {
+            const glm::vec2 uv((w.x - 0.5f) / 0.5f, w.y);  // the file's uv = M^-1 w
+            if (c.sabotage == 1) w = uv;
+            if (c.sabotage == 2) w = glm::vec2(0.5f * (uv.x + 0.5f), uv.y);
+        }
+        o.mesh = std::make_shared<const Mesh>(std::move(m));
+    }
+    std::vector<std::pair<std::string, Frame>> frames;
+    for (RenderPath path : {RenderPath::Raster, RenderPath::Compute}) {
+        RendererOptions options;
+        options.path = path;
+        auto renderer = Renderer::create(ctx(), compiler(), *scene, options);
+        ASSERT_TRUE(renderer) << renderer.error().message;
+        auto frame = captureFrame(**renderer, {kQuadSize, kQuadSize, 1});
+        ASSERT_TRUE(frame) << frame.error().message;
+        frames.emplace_back(path == RenderPath::Raster ? "gpu raster" : "gpu compute",
+                            std::move(frame).value());
+    }
+    auto reference =
+        reference::render(*scene, test::referenceOptions(ctx(), kQuadSize, kQuadSize, 1));
+    ASSERT_TRUE(reference) << reference.error().message;
+    frames.emplace_back("reference", std::move(reference).value());
+    for (const auto& [who, frame] : frames) {
+        std::string what;
+        const int wrong = wrongQuarters(frame, what, &kTransformed);
+        std::printf("texture transform %s, %s: %d wrong quarters%s\n", c.name, who.c_str(), wrong,
+                    what.c_str());
+        EXPECT_EQ(wrong, c.wrongQuarters) << who << ":" << what;
+    }
+}
+
+// Ignored: top-left red and bottom-left blue instead of green and white (2 quarters); offset
+// before scale: the left quarters in column 0, red and blue (2 quarters).
+INSTANTIATE_TEST_SUITE_P(Quad, GltfTextureTransform,
+                         ::testing::Values(TransformCase{"as_specified", 0, 0},
+                                           TransformCase{"ignored", 1, 2},
+                                           TransformCase{"offset_before_scale", 2, 2}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace texmap

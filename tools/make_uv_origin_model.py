@@ -4,7 +4,8 @@ known-answer model of tests/conventions_test.cpp (glTF's UV origin): one self-co
 file (buffer and image as base64 data: URIs). And WrapRepeat.gltf, WrapMirror.gltf and
 WrapClamp.gltf beside it (glTF's wrap modes): the same quad with UVs from (-1, -1) at the top-left
 corner to (2, 2) at the bottom-right, and wrapS = wrapT = REPEAT (10497), MIRRORED_REPEAT (33648)
-or CLAMP_TO_EDGE (33071).
+or CLAMP_TO_EDGE (33071). And TextureTransform.gltf (KHR_texture_transform): the UV-origin quad
+whose base-colour texture has offset [0.5, 0] and scale [0.5, 1].
 
 The quad [-1, 1]^2 in the plane z = 0, facing +z, with UV (0, 0) at its top-left corner (-1, 1),
 (1, 0) top-right, (0, 1) bottom-left, (1, 1) bottom-right; its material samples a 2x2 PNG,
@@ -31,7 +32,7 @@ def png_2x2():
             chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b""))
 
 
-def model(uvs=((0, 0), (1, 0), (0, 1), (1, 1)), wrap=33071):
+def model(uvs=((0, 0), (1, 0), (0, 1), (1, 1)), wrap=33071, transform=None):
     # Corners: top-left, top-right, bottom-left, bottom-right.
     positions = [(-1, 1, 0), (1, 1, 0), (-1, -1, 0), (1, -1, 0)]
     normals = [(0, 0, 1)] * 4
@@ -42,7 +43,10 @@ def model(uvs=((0, 0), (1, 0), (0, 1), (1, 1)), wrap=33071):
     data += b"".join(struct.pack("<H", i) for i in indices)
     uri = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
     image = "data:image/png;base64," + base64.b64encode(png_2x2()).decode()
-    return {
+    texture_info = {"index": 0}
+    if transform:
+        texture_info["extensions"] = {"KHR_texture_transform": transform}
+    m = {
         "asset": {"version": "2.0", "generator": "texmap tools/make_uv_origin_model.py"},
         "scene": 0,
         "scenes": [{"nodes": [0]}],
@@ -50,7 +54,7 @@ def model(uvs=((0, 0), (1, 0), (0, 1), (1, 1)), wrap=33071):
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
                                     "indices": 3, "material": 0}]}],
         "materials": [{"name": "corners", "pbrMetallicRoughness": {
-            "baseColorTexture": {"index": 0}, "metallicFactor": 0.0}}],
+            "baseColorTexture": texture_info, "metallicFactor": 0.0}}],
         "textures": [{"sampler": 0, "source": 0}],
         "samplers": [{"magFilter": 9728, "minFilter": 9728, "wrapS": wrap, "wrapT": wrap}],
         "images": [{"uri": image}],
@@ -67,6 +71,9 @@ def model(uvs=((0, 0), (1, 0), (0, 1), (1, 1)), wrap=33071):
             {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
             {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}],
     }
+    if transform:
+        m["extensionsUsed"] = ["KHR_texture_transform"]
+    return m
 
 
 def write(path, m):
@@ -81,3 +88,5 @@ if __name__ == "__main__":
     wide = ((-1, -1), (2, -1), (-1, 2), (2, 2))
     for name, wrap in (("Repeat", 10497), ("Mirror", 33648), ("Clamp", 33071)):
         write(folder + "/Wrap" + name + ".gltf", model(wide, wrap))
+    write(folder + "/TextureTransform.gltf",
+          model(transform={"offset": [0.5, 0.0], "scale": [0.5, 1.0]}))
