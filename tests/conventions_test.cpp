@@ -487,5 +487,67 @@ INSTANTIATE_TEST_SUITE_P(Quad, GltfTextureTransform,
                                            TransformCase{"offset_before_scale", 2, 2}),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// KHR_texture_transform's rotation. The extension's GLSL listing (mat3(cos, sin, 0, -sin, cos,
+// 0, ...), column-major: u' = cos u - sin v) is a counter-clockwise rotation with v up, which
+// KhronosGroup/glTF issue #1563 ("KHR_texture_transform has the wrong rotation matrix") and the
+// clarification of pull request #1624 correct: in glTF's UV space (v down) the rotation that the
+// implementations and the sample model TextureTransformTest use is
+//   u' = cos(r) u + sin(r) v,  v' = -sin(r) u + cos(r) v.
+// TextureTransformRotate.gltf: rotation pi/2, offset [0, 1], so u' = v, v' = 1 - u: the
+// top-left quarter (u, v near (0.25, 0.25)) reads (0.25, 0.75), blue; top-right red, bottom-left
+// white, bottom-right green. The sabotage: the listing's matrix taken literally (the rotation
+// reversed: u' = -v, v' = u + 1, clamped to column 0, row 1: blue everywhere), 3 quarters wrong.
+const glm::vec3 kRotated[4] = {{0, 0, 1}, {1, 0, 0}, {1, 1, 1}, {0, 1, 0}};
+
+class GltfTextureRotation : public test::GpuTest, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(GltfTextureRotation, QuarterTurnAsTheImplementationsAndTheSampleModel) {
+    const bool reversed = GetParam();
+    const std::string json =
+        R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0], "fov": 45},
+      "objects": [{"name": "quad",
+                   "mesh": {"gltf": "../models/UvOrigin-glTF/TextureTransformRotate.gltf"},
+                   "material": "model"}],
+      "lights": [], "ambient": [1, 1, 1], "environment": {"color": [0, 0, 0]}})";
+    auto scene = parseScene(json, test::scenePath("conventions_rotation.json"));
+    ASSERT_TRUE(scene) << scene.error().message;
+    if (reversed)
+        for (SceneObject& o : scene->objects) {
+            Mesh m = *o.mesh;
+            for (glm::vec2& w : m.uvs) {
+                const glm::vec2 uv(1.0f - w.y, w.x);  // the file's uv: w = (v, 1 - u)
+                w = glm::vec2(-uv.y, uv.x + 1.0f);
+            }
+            o.mesh = std::make_shared<const Mesh>(std::move(m));
+        }
+    std::vector<std::pair<std::string, Frame>> frames;
+    for (RenderPath path : {RenderPath::Raster, RenderPath::Compute}) {
+        RendererOptions options;
+        options.path = path;
+        auto renderer = Renderer::create(ctx(), compiler(), *scene, options);
+        ASSERT_TRUE(renderer) << renderer.error().message;
+        auto frame = captureFrame(**renderer, {kQuadSize, kQuadSize, 1});
+        ASSERT_TRUE(frame) << frame.error().message;
+        frames.emplace_back(path == RenderPath::Raster ? "gpu raster" : "gpu compute",
+                            std::move(frame).value());
+    }
+    auto reference =
+        reference::render(*scene, test::referenceOptions(ctx(), kQuadSize, kQuadSize, 1));
+    ASSERT_TRUE(reference) << reference.error().message;
+    frames.emplace_back("reference", std::move(reference).value());
+    for (const auto& [who, frame] : frames) {
+        std::string what;
+        const int wrong = wrongQuarters(frame, what, &kRotated);
+        std::printf("texture rotation %s, %s: %d wrong quarters%s\n",
+                    reversed ? "reversed" : "as_implemented", who.c_str(), wrong, what.c_str());
+        EXPECT_EQ(wrong, reversed ? 3 : 0) << who << ":" << what;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Quad, GltfTextureRotation, ::testing::Values(false, true),
+                         [](const auto& info) {
+                             return std::string(info.param ? "reversed" : "as_implemented");
+                         });
+
 }  // namespace
 }  // namespace texmap

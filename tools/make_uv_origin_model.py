@@ -5,7 +5,8 @@ file (buffer and image as base64 data: URIs). And WrapRepeat.gltf, WrapMirror.gl
 WrapClamp.gltf beside it (glTF's wrap modes): the same quad with UVs from (-1, -1) at the top-left
 corner to (2, 2) at the bottom-right, and wrapS = wrapT = REPEAT (10497), MIRRORED_REPEAT (33648)
 or CLAMP_TO_EDGE (33071). And TextureTransform.gltf (KHR_texture_transform): the UV-origin quad
-whose base-colour texture has offset [0.5, 0] and scale [0.5, 1].
+whose base-colour texture has offset [0.5, 0] and scale [0.5, 1], and TextureTransformRotate.gltf
+with rotation pi/2 and offset [0, 1].
 
 The quad [-1, 1]^2 in the plane z = 0, facing +z, with UV (0, 0) at its top-left corner (-1, 1),
 (1, 0) top-right, (0, 1) bottom-left, (1, 1) bottom-right; its material samples a 2x2 PNG,
@@ -15,6 +16,7 @@ with NEAREST filters and CLAMP_TO_EDGE. glTF 2.0, "Texture coordinates": the UV 
 image's upper-left corner, so the quad shows red at its top-left, green top-right, blue bottom-left
 and white bottom-right. Standard library only."""
 import base64
+import math
 import json
 import struct
 import sys
@@ -90,3 +92,5 @@ if __name__ == "__main__":
         write(folder + "/Wrap" + name + ".gltf", model(wide, wrap))
     write(folder + "/TextureTransform.gltf",
           model(transform={"offset": [0.5, 0.0], "scale": [0.5, 1.0]}))
+    write(folder + "/TextureTransformRotate.gltf",
+          model(transform={"offset": [0.0, 1.0], "rotation": math.pi / 2}))
