@@ -23,6 +23,8 @@ add_dependencies(texmap_gpu_tests texmap)
 # Keep the tests' SPIR-V cache inside the build tree.
 gtest_discover_tests(texmap_gpu_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS gpu ENVIRONMENT "TEXMAP_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache")
+# The report's truth and resolution rule, CPU only (tests/report/CMakeLists.txt).
+add_subdirectory(report)
 # The scene loader fuzz target and its replay tests (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 # The viewer and hot reload end to end, under a virtual X server (tests/viewer/CMakeLists.txt).

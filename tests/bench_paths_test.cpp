@@ -45,9 +45,14 @@ TEST_F(BenchPaths, ShortRunPrintsBothPathsWithTheirErrors) {
     EXPECT_EQ(rows[0][0], "scene");
     double phongRaster = -1, phongCompute = -1;
     for (size_t r = 1; r < rows.size(); ++r) {
-        ASSERT_GE(rows[r].size(), 10u);
+        ASSERT_GE(rows[r].size(), 12u);
         const double rmse = std::stod(rows[r][6]);
         EXPECT_TRUE(std::isfinite(rmse) && rmse >= 0.0) << rows[r][0];
+        // The truth's own error (its 2 x 2 twin against it) and whether the RMSE is at least
+        // twice it (issue 26).
+        const double truthRmse = std::stod(rows[r][10]);
+        EXPECT_TRUE(std::isfinite(truthRmse) && truthRmse > 0.0) << rows[r][0];
+        EXPECT_EQ(rows[r][11], rmse >= 2.0 * truthRmse ? "1" : "0") << rows[r][0];
         EXPECT_EQ(rows[r][9], "0") << "NaN pixels in " << rows[r][0] << " " << rows[r][2];
         if (rows[r][0] == "phong") (rows[r][2] == "raster" ? phongRaster : phongCompute) = rmse;
     }

@@ -102,10 +102,15 @@ void expectFiniteRows(const fs::path& dir, const CommandResult& report) {
         }
         EXPECT_EQ(r.at("nan_pixels"), "0") << r.at("scene") << " " << r.at("setting");
         EXPECT_LE(std::stod(r.at("p999_255")), std::stod(r.at("max_255")));
-        // The scene's own truth (the Fixed knobs', k = 8) carries its convergence (k = 4
-        // against k = 8); the finest-setting, own-setting and same-sample truths none.
+        // The scene's own truth (the Fixed knobs', 16 x 16) carries its own error (8 x 8 of its
+        // samples against all); the finest-setting, own-setting and same-sample truths none.
         EXPECT_EQ(r.at("conv_rmse_255").empty(), r.at("truth") != "fixed") << r.at("knob");
-        if (r.at("truth") == "fixed") EXPECT_EQ(r.at("truth_k"), "8") << r.at("knob");
+        if (r.at("truth") == "fixed") EXPECT_EQ(r.at("truth_k"), "16") << r.at("knob");
+        // Every point is called resolved or not against a known truth error, and the front
+        // holds resolved points only (issue 26).
+        EXPECT_TRUE(r.at("resolved") == "0" || r.at("resolved") == "1") << r.at("setting");
+        EXPECT_FALSE(r.at("truth_rmse_255").empty()) << r.at("setting");
+        if (r.at("pareto") == "1") EXPECT_EQ(r.at("resolved"), "1") << r.at("setting");
     }
     // A fresh cache: the references were rendered, not read.
     EXPECT_NE(report.output.find("rendered in"), std::string::npos) << report.output;
@@ -292,6 +297,8 @@ TEST(RenderCheck, PrintsTheErrorAgainstTheReference) {
             "' --size 48x27 --check --out '" + (dir / "check.png").string() + "'");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("check: RMSE"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the reference's own error RMSE"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("resolved"), std::string::npos) << r.output;
     // The point-value layer (docs/tolerances-point-values.md).
     EXPECT_NE(r.output.find("check: point values"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("gpu "), std::string::npos) << r.output;

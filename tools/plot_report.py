@@ -6,9 +6,13 @@
 Writes into DIR (default: the CSV's folder):
   error_vs_time_<scene>.png  per scene: RMSE (log) against median GPU time (log), one series per
                              knob (and sub-series, e.g. the lecture's lookup vs the hardware's),
-                             the time's quartiles as bars, the Pareto front drawn and labelled, and
-                             the truth's own convergence (k = 4 against k = 8) as a dashed line;
-                             knobs drawn at a smaller size (anisotropy) get their own panel.
+                             the time's quartiles as bars, the Pareto front (resolved points
+                             only) drawn and labelled, the truth's own error (half its samples
+                             per axis against all) as a dashed line and the resolution limit
+                             (2x it) as a dotted one, unresolved points (the CSV's resolved = 0:
+                             RMSE under that limit) drawn hollow and grey and listed apart under
+                             the plot; knobs drawn at a smaller size (anisotropy) get their own
+                             panel.
   error_vs_distance.png      RMSE against the distance from the origin (1 to 1e7), naive vs
                              rebased, for the noise and stripes scenes.
 
@@ -37,7 +41,8 @@ def read_rows(path):
     if not rows or "rmse_255" not in rows[0]:
         sys.exit(f"{path}: not a texmap report CSV")
     for r in rows:
-        for key in ("gpu_ms", "gpu_ms_q1", "gpu_ms_q3", "rmse_255", "x", "conv_rmse_255"):
+        for key in ("gpu_ms", "gpu_ms_q1", "gpu_ms_q3", "rmse_255", "x", "conv_rmse_255",
+                    "truth_rmse_255"):
             r[key] = float(r[key]) if r.get(key) not in (None, "") else math.nan
         r["pixels"] = int(r["width"]) * int(r["height"])
     return rows
@@ -82,6 +87,24 @@ def draw_series(ax, rows, styles):
         ax.errorbar(xs, ys, xerr=err, color=colour, marker=marker, markersize=6,
                     linewidth=1.2, linestyle=":" if own else "-", alpha=0.9, capsize=2,
                     markerfacecolor="none" if own else colour, label=name)
+        # Unresolved points: the truth cannot tell their error from its own; a grey hollow
+        # marker over the series' own.
+        lost = [r for r in points if unresolved(r)]
+        if lost:
+            ax.scatter([r["gpu_ms"] for r in lost], [positive(r["rmse_255"]) for r in lost],
+                       s=70, marker=marker, facecolors="white", edgecolors="grey",
+                       linewidths=1.2, zorder=4, label="unresolved (under 2x the truth's error)")
+
+
+def unresolved(r):
+    return r.get("resolved") != "1"
+
+
+def unresolved_lines(rows):
+    """The unresolved points, listed apart under the plot."""
+    return [f"-  {r['knob']} = {r['setting']}: {r['gpu_ms']:.3g} ms, RMSE {r['rmse_255']:.3g}"
+            f" (truth's own {r['truth_rmse_255']:.2g})"
+            for r in sorted((r for r in rows if unresolved(r)), key=lambda r: r["gpu_ms"])]
 
 
 def draw_pareto(ax, rows):
@@ -105,11 +128,14 @@ def draw_pareto(ax, rows):
 
 
 def draw_convergence(ax, rows):
-    conv = [r["conv_rmse_255"] for r in rows
-            if r["truth"] == "fixed" and not math.isnan(r["conv_rmse_255"])]
+    conv = [r for r in rows if r["truth"] == "fixed" and not math.isnan(r["conv_rmse_255"])]
     if conv:
-        ax.axhline(positive(conv[0]), color="grey", linestyle="--", linewidth=1,
-                   label=f"truth's own error (k=4 vs k=8: {conv[0]:.2g})")
+        e, k = conv[0]["conv_rmse_255"], int(conv[0]["truth_k"])
+        ax.axhline(positive(e), color="grey", linestyle="--", linewidth=1,
+                   label=f"truth's own error ({k // 2}x{k // 2} of its samples vs "
+                         f"{k}x{k}: {e:.2g})")
+        ax.axhline(positive(2 * e), color="grey", linestyle=":", linewidth=1,
+                   label=f"resolved above 2x that ({2 * e:.2g})")
 
 
 def log_limits(ax, values, axis):
@@ -148,6 +174,7 @@ def scene_plot(scene, rows, knob_style, out_dir):
     fig, axes = plt.subplots(1, len(panels), figsize=(8.6 + 3.6 * (len(panels) - 1), 5.6),
                              squeeze=False, gridspec_kw={"width_ratios": [2.3, 1][:len(panels)]})
     front_lines = []
+    lost_lines = unresolved_lines([r for r in main if r["truth"] in ("fixed", "finest")])
     handles, labels = [], []
     for ax, (points, size) in zip(axes[0], panels):
         draw_series(ax, points, styles)
@@ -158,7 +185,7 @@ def scene_plot(scene, rows, knob_style, out_dir):
         ax.set_yscale("log")
         log_limits(ax, [r["gpu_ms"] for r in points], "x")
         log_limits(ax, [positive(r["rmse_255"]) for r in points] +
-                   [r["conv_rmse_255"] for r in points if r["truth"] == "fixed"], "y")
+                   [2 * r["conv_rmse_255"] for r in points if r["truth"] == "fixed"], "y")
         ax.set_xlabel(f"GPU ms per frame at {size} (median; bars: quartiles)" if points is main
                       else f"GPU ms per frame at {size}")
         ax.grid(True, which="both", alpha=0.25)
@@ -176,7 +203,10 @@ def scene_plot(scene, rows, knob_style, out_dir):
     fig.tight_layout()
     legend = fig.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.0, 0.97),
                         fontsize=8, frameon=False)
-    text = "Pareto front (ringed, numbered):\n" + "\n".join(front_lines)
+    text = "Pareto front (ringed, numbered; resolved points only):\n" + "\n".join(front_lines)
+    if lost_lines:
+        text += ("\n\nUnresolved (RMSE under 2x the truth's own error: on no front):\n" +
+                 "\n".join(lost_lines))
     front_text = fig.text(0.06, -0.01, text, va="top", ha="left", fontsize=8, family="monospace")
     path = os.path.join(out_dir, f"error_vs_time_{scene}.png")
     save_small(fig, path, bbox_inches="tight", bbox_extra_artists=[legend, front_text])
@@ -205,6 +235,9 @@ def distance_plot(rows, out_dir):
                     color=cmap(scenes.index(scene) % 10), linestyle="--" if naive else "-",
                     marker="x" if naive else "o", markersize=6 if naive else 4,
                     linewidth=1.6 if naive else 1.2, alpha=0.95 if naive else 0.6)
+            lost = [r for r in points if unresolved(r)]
+            ax.scatter([r["x"] for r in lost], [positive(r["rmse_255"], floor) for r in lost],
+                       s=60, marker="s", facecolors="none", edgecolors="grey", zorder=4)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("distance from the origin")
@@ -214,8 +247,11 @@ def distance_plot(rows, out_dir):
         # One legend entry per scene (its colour) and one per style, below the axes.
         handles = [plt.Line2D([], [], color=cmap(i % 10), linewidth=3) for i in range(len(scenes))]
         handles += [plt.Line2D([], [], color="black", linestyle="--", marker="x"),
-                    plt.Line2D([], [], color="black", linestyle="-", marker="o", alpha=0.6)]
-        labels = scenes + ["naive (float32)", "rebased / camera-relative"]
+                    plt.Line2D([], [], color="black", linestyle="-", marker="o", alpha=0.6),
+                    plt.Line2D([], [], color="grey", linestyle="none", marker="s",
+                               markerfacecolor="none")]
+        labels = scenes + ["naive (float32)", "rebased / camera-relative",
+                           "unresolved: under 2x the truth's float32 rounding"]
         ax.legend(handles, labels, fontsize=8, ncol=3, loc="upper center",
                   bbox_to_anchor=(0.5, -0.13), frameon=False)
     axes[0][0].set_ylabel(f"RMSE at the same samples (1/255 sRGB; 0 drawn at {floor:g})",

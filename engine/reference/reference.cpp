@@ -491,6 +491,8 @@ namespace {
 void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int threads) {
     const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
     const double delta = options.positionTolerance / k;
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
     frame.lower = frame.rgba;
     frame.upper = frame.rgba;
     frame.boundRules.assign(frame.rgba.size(), 0);
@@ -505,20 +507,19 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
                 }
             if (!discontinuity) continue;
             glm::dvec3 lowSum(0.0), highSum(0.0);
-            for (int j = 0; j < k; ++j)
-                for (int i = 0; i < k; ++i) {
-                    glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx) {
-                            const double px = x + (i + 0.5) / k + dx * delta;
-                            const double py = y + (j + 0.5) / k + dy * delta;
-                            const glm::dvec3 c = tracer.trace(px, py, width, height, k).color;
-                            low = glm::min(low, c);
-                            high = glm::max(high, c);
-                        }
-                    lowSum += low;
-                    highSum += high;
-                }
+            for (const glm::dvec2& offset : samples) {
+                glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const double px = x + offset.x + dx * delta;
+                        const double py = y + offset.y + dy * delta;
+                        const glm::dvec3 c = tracer.trace(px, py, width, height, k).color;
+                        low = glm::min(low, c);
+                        high = glm::max(high, c);
+                    }
+                lowSum += low;
+                highSum += high;
+            }
             const size_t p = size_t(y) * width + x;
             frame.lower[p] = glm::vec4(glm::vec3(lowSum / double(k * k)), 1.0f);
             frame.upper[p] = glm::vec4(glm::vec3(highSum / double(k * k)), 1.0f);
@@ -744,20 +745,20 @@ void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& op
     bounds.addSurroundings(scene, options);
     if (!bounds.needed()) return;
     const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
     auto boundRow = [&](int y) {
         for (int x = 0; x < width; ++x) {
             glm::dvec3 lowSum(0.0), highSum(0.0);
             bool widened = false;
             uint8_t rules = 0;
-            for (int j = 0; j < k; ++j)
-                for (int i = 0; i < k; ++i) {
-                    glm::dvec3 low, high;
-                    rules |= bounds.widen(x + (i + 0.5) / k, y + (j + 0.5) / k, width, height, low,
-                                          high);
-                    widened = widened || low != high;
-                    lowSum += low;
-                    highSum += high;
-                }
+            for (const glm::dvec2& offset : samples) {
+                glm::dvec3 low, high;
+                rules |= bounds.widen(x + offset.x, y + offset.y, width, height, low, high);
+                widened = widened || low != high;
+                lowSum += low;
+                highSum += high;
+            }
             if (!widened) continue;
             const size_t p = size_t(y) * width + x;
             frame.boundRules[p] |= rules;
@@ -772,12 +773,30 @@ void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& op
 
 }  // namespace
 
+std::vector<glm::dvec2> pixelSampleOffsets(int samplesPerAxis, double samplePhase,
+                                           bool mirroredPhase) {
+    const int k = samplesPerAxis;
+    auto at = [&](int i) {
+        const double phase = mirroredPhase && 2 * i >= k ? 1.0 - samplePhase : samplePhase;
+        return (i + phase) / k;
+    };
+    std::vector<glm::dvec2> offsets;
+    offsets.reserve(size_t(k) * size_t(k));
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) offsets.emplace_back(at(i), at(j));
+    return offsets;
+}
+
 Result<Frame> render(const Scene& scene, const Options& options) {
     if (options.width <= 0 || options.height <= 0)
         return makeError("reference: image size must be positive, got " +
                          std::to_string(options.width) + "x" + std::to_string(options.height));
     if (options.samplesPerAxis < 1 || options.samplesPerAxis > 64)
         return makeError("reference: samplesPerAxis must be in [1, 64]");
+    if (!(options.samplePhase >= 0.0 && options.samplePhase < 1.0))
+        return makeError("reference: samplePhase must be in [0, 1)");
+    if (options.mirroredPhase && options.samplesPerAxis % 2 != 0)
+        return makeError("reference: a mirrored phase needs an even samplesPerAxis");
     if (options.threads < 0) return makeError("reference: threads must be >= 0");
     int threads = options.threads > 0 ? options.threads
                                       : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -785,6 +804,8 @@ Result<Frame> render(const Scene& scene, const Options& options) {
                       Tracer::create(scene, options.environment, threads, options.exactShapes));
 
     const int width = options.width, height = options.height, k = options.samplesPerAxis;
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
     Frame frame(width, height);
     frame.region.assign(size_t(width) * height, kBackgroundRegion);
 
@@ -794,16 +815,14 @@ Result<Frame> render(const Scene& scene, const Options& options) {
         for (int x = 0; x < width; ++x) {
             glm::dvec3 sum(0.0);
             uint32_t region = kBackgroundRegion;
-            for (int j = 0; j < k; ++j) {
-                for (int i = 0; i < k; ++i) {
-                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
-                    const Sample s = tracer.trace(px, py, width, height, k);
-                    sum += s.color;
-                    if (i == 0 && j == 0)
-                        region = s.region;
-                    else if (s.region != region)
-                        region = kMixedRegion;
-                }
+            for (size_t n = 0; n < samples.size(); ++n) {
+                const double px = x + samples[n].x, py = y + samples[n].y;
+                const Sample s = tracer.trace(px, py, width, height, k);
+                sum += s.color;
+                if (n == 0)
+                    region = s.region;
+                else if (s.region != region)
+                    region = kMixedRegion;
             }
             frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), 1.0f);
             frame.region[size_t(y) * width + x] = region;

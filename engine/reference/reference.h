@@ -42,9 +42,17 @@ enum class FootprintRule {
 
 struct Options {
     int width = 0, height = 0;
-    // k: k*k stratified samples per pixel at ((i+0.5)/k, (j+0.5)/k) inside the pixel,
-    // box-averaged.
+    // k: k*k stratified samples per pixel at ((i+phase)/k, (j+phase)/k) inside the pixel,
+    // box-averaged (pixelSampleOffsets).
     int samplesPerAxis = 1;
+    // Where each sample sits in its 1/k x 1/k cell, in [0, 1) of the cell: 0.5 is its centre
+    // (where the GPU's k-times larger render samples).
+    double samplePhase = 0.5;
+    // The cells of the pixel's second half per axis (i >= k/2, k even) at 1 - samplePhase, so that
+    // the samples are symmetric about the pixel's centre (their mean is the centre): at phase
+    // 0.25 these are every other sample per axis of the 2k grid at phase 0.5 (indices 0, 2, ..,
+    // k - 2, then k + 1, k + 3, .., 2k - 1), one in each 1/k cell.
+    bool mirroredPhase = false;
     int threads = 0;  // 0 = std::thread::hardware_concurrency()
     // Latitude-longitude image (linear RGBA), used when scene.environment.image is set.
     const Frame* environment = nullptr;
@@ -67,6 +75,13 @@ struct Options {
     bool exactShapes = false;
     FootprintRule footprint = FootprintRule::FiniteDifferences;
 };
+
+// The offsets from a pixel's top-left corner of its samples, in the order they are summed (row
+// j, then column i): ((i + phase_i) / k, (j + phase_j) / k) for i, j in 0 .. k - 1, with
+// phase_i = samplePhase, or 1 - samplePhase for i >= k/2 when mirrored. render() and the bounds
+// sample exactly these.
+std::vector<glm::dvec2> pixelSampleOffsets(int samplesPerAxis, double samplePhase,
+                                           bool mirroredPhase = false);
 
 // `options` with the compute path's rules: exact shapes and the ray-differential footprint.
 Options computePathOptions(Options options);

@@ -24,7 +24,12 @@ const std::string kScenes = std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/";
 constexpr int kWarmUp = 2;  // frames before timing (lavapipe compiles shaders at first use)
 // The error is measured at a quarter of 1280x720 against a truth of 4 x 4 samples per pixel:
 // the truth of every scene at 1280x720 and 8 x 8 would take the CPU reference hours on 2 cores.
+// Its samples, at (2i + 1)/8, are none of the 1-sample frames' (1/2); its own error is that of
+// every other of them per axis (2 x 2 at 1/8 and 7/8: report_reference.h) against all, and a
+// point's error is
+// resolved by the report's rule (report_error.h, resolvedAgainst).
 constexpr int kErrorWidth = 320, kErrorHeight = 180, kTruthSamplesPerAxis = 4;
+constexpr double kTruthSamplePhase = 0.5;
 constexpr int kBvhBuilds = 5;  // median of 5 builds
 
 double median(std::vector<double> v) {
@@ -38,6 +43,14 @@ struct Point {
     std::string scene, variant, path;
     double gpuMs = 0, minMs = 0, maxMs = 0;
     report::ErrorStats error;
+    double truthRmse = 0;  // the truth's own error
+    bool resolved = false;
+};
+
+// The truth of a scene and its own error (RMSE of its twin against it).
+struct Truth {
+    Frame frame;
+    double ownRmse = 0;
 };
 
 struct PathRun {
@@ -59,7 +72,7 @@ const char* pathName(RenderPath p) {
 
 // The runs' frames interleaved (A B A B ...), so that drift of the machine hits all alike; then
 // each one's frame at the error size against `truth`.
-Status measure(Gpu& gpu, const Scene& scene, std::vector<PathRun>& runs, const Frame& truth,
+Status measure(Gpu& gpu, const Scene& scene, std::vector<PathRun>& runs, const Truth& truth,
                const Args& a, const std::string& sceneName, const std::string& variantName,
                std::vector<Point>& out) {
     for (PathRun& r : runs) {
@@ -81,7 +94,9 @@ Status measure(Gpu& gpu, const Scene& scene, std::vector<PathRun>& runs, const F
         p.gpuMs = median(r.ms);
         p.minMs = *std::min_element(r.ms.begin(), r.ms.end());
         p.maxMs = *std::max_element(r.ms.begin(), r.ms.end());
-        TEXMAP_TRY_ASSIGN(p.error, report::frameError(frame, truth));
+        TEXMAP_TRY_ASSIGN(p.error, report::frameError(frame, truth.frame));
+        p.truthRmse = truth.ownRmse;
+        p.resolved = report::resolvedAgainst(p.error.rmse, truth.ownRmse);
         out.push_back(p);
         r.capture.reset();
         r.renderer.reset();
@@ -89,32 +104,47 @@ Status measure(Gpu& gpu, const Scene& scene, std::vector<PathRun>& runs, const F
     return Ok{};
 }
 
-Result<Frame> truthOf(report::ReferenceCache& cache, const std::string& path) {
+Result<Truth> truthOf(report::ReferenceCache& cache, const std::string& path) {
     report::ReferenceRequest request;
     request.scenePath = path;
     request.width = kErrorWidth;
     request.height = kErrorHeight;
     request.samplesPerAxis = kTruthSamplesPerAxis;
+    request.samplePhase = kTruthSamplePhase;
     request.exactShapes = true;
-    if (!cache.contains(request)) {
+    report::ReferenceRequest twin = request;
+    twin.samplesPerAxis = kTruthSamplesPerAxis / 2;
+    twin.samplePhase = kTruthSamplePhase / 2;
+    twin.mirroredPhase = true;
+    if (!cache.contains(request) || !cache.contains(twin)) {
         std::printf("  (rendering the truth of %s; cached for the next run)\n",
                     fs::path(path).filename().c_str());
         std::fflush(stdout);
     }
     TEXMAP_TRY_ASSIGN(report::ReferenceResult r, cache.get(request));
-    return std::move(r.frame);
+    TEXMAP_TRY_ASSIGN(report::ReferenceResult half, cache.get(twin));
+    TEXMAP_TRY_ASSIGN(const report::ErrorStats own, report::frameError(half.frame, r.frame));
+    return Truth{std::move(r.frame), own.rmse};
+}
+
+// An unresolved error (under kResolvedFactor x the truth's own) is printed in parentheses.
+std::string errorCell(const Point& p) {
+    char text[64];
+    std::snprintf(text, sizeof text, p.resolved ? " %8.3f " : "(%8.3f)", p.error.rmse);
+    return text;
 }
 
 void printRow(const Point& raster, const Point& compute) {
-    std::printf("  %-22s %9.2f %9.2f   x %5.2f   %8.3f %8.2f   %8.3f %8.2f\n",
+    std::printf("  %-22s %9.2f %9.2f   x %5.2f  %s%8.2f  %s%8.2f   %8.3f\n",
                 (raster.scene + (raster.variant.empty() ? "" : " " + raster.variant)).c_str(),
                 raster.gpuMs, compute.gpuMs, raster.gpuMs > 0 ? compute.gpuMs / raster.gpuMs : 0.0,
-                raster.error.rmse, raster.error.max, compute.error.rmse, compute.error.max);
+                errorCell(raster).c_str(), raster.error.max, errorCell(compute).c_str(),
+                compute.error.max, raster.truthRmse);
 }
 
 void printHeader(const char* first) {
-    std::printf("  %-22s %9s %9s   %7s   %17s   %17s\n", first, "raster", "compute", "c/r",
-                "raster RMSE  max", "compute RMSE  max");
+    std::printf("  %-22s %9s %9s   %7s   %17s   %17s   %8s\n", first, "raster", "compute", "c/r",
+                "raster RMSE  max", "compute RMSE  max", "truth's");
 }
 
 std::vector<std::string> exampleScenes(const Args& a) {
@@ -133,9 +163,10 @@ Status sceneTable(Gpu& gpu, report::ReferenceCache& cache, const Args& a,
     std::printf(
         "\nGPU time (ms, timestamps) at %dx%d, median of %d warm frames, paths interleaved; "
         "error in 1/255 of sRGB at %dx%d against the CPU truth (exact spheres and planes, %d x %d "
-        "samples per pixel)\n",
+        "samples per pixel; the last column its own error, 2 x 2 of them against all; an RMSE "
+        "under %gx that is unresolved, in parentheses)\n",
         a.width, a.height, frames, kErrorWidth, kErrorHeight, kTruthSamplesPerAxis,
-        kTruthSamplesPerAxis);
+        kTruthSamplesPerAxis, report::kResolvedFactor);
     printHeader("scene");
     for (const std::string& path : exampleScenes(a)) {
         TEXMAP_TRY_ASSIGN(Scene scene, loadScene(path));
@@ -146,7 +177,7 @@ Status sceneTable(Gpu& gpu, report::ReferenceCache& cache, const Args& a,
                         why.c_str());
             continue;
         }
-        TEXMAP_TRY_ASSIGN(Frame truth, truthOf(cache, path));
+        TEXMAP_TRY_ASSIGN(const Truth truth, truthOf(cache, path));
         std::vector<PathRun> runs;
         runs.push_back({RenderPath::Raster, nullptr, nullptr, {}});
         runs.push_back({RenderPath::Compute, nullptr, nullptr, {}});
@@ -185,10 +216,12 @@ Status bvhOfTheLargestModel(Gpu& gpu) {
 Status sphereSeries(Gpu& gpu, report::ReferenceCache& cache, const Args& a,
                     std::vector<Point>& points) {
     const std::string path = kScenes + "globe.json";
-    TEXMAP_TRY_ASSIGN(Frame truth, truthOf(cache, path));
+    TEXMAP_TRY_ASSIGN(const Truth truth, truthOf(cache, path));
     std::printf(
         "\nsphere series, globe.json: raster tessellated (rings x segments) against the "
-        "compute path's exact sphere\n");
+        "compute path's exact sphere (the truth's own error %.3f/255: an RMSE under %.3f is "
+        "unresolved, in parentheses)\n",
+        truth.ownRmse, report::kResolvedFactor * truth.ownRmse);
     printHeader("rings x segments");
     for (int rings : {8, 16, 32, 64, 128, 256, 512}) {
         const std::string size = std::to_string(rings) + "x" + std::to_string(2 * rings);
@@ -205,8 +238,8 @@ Status sphereSeries(Gpu& gpu, report::ReferenceCache& cache, const Args& a,
         if (rings == 8)
             printRow(points[first], points[first + 1]);
         else
-            std::printf("  %-22s %9.2f %9s   %7s   %8.3f %8.2f\n", ("globe " + size).c_str(),
-                        points[first].gpuMs, "", "", points[first].error.rmse,
+            std::printf("  %-22s %9.2f %9s   %7s  %s%8.2f\n", ("globe " + size).c_str(),
+                        points[first].gpuMs, "", "", errorCell(points[first]).c_str(),
                         points[first].error.max);
         std::fflush(stdout);
     }
@@ -216,11 +249,13 @@ Status sphereSeries(Gpu& gpu, report::ReferenceCache& cache, const Args& a,
 Status writeCsv(const std::string& file, const std::vector<Point>& points) {
     std::ofstream out(file);
     if (!out) return makeError("cannot write " + file);
-    out << "scene,variant,path,gpu_ms,min_ms,max_ms,rmse,p999,max_error,nan_pixels\n";
+    out << "scene,variant,path,gpu_ms,min_ms,max_ms,rmse,p999,max_error,nan_pixels,truth_rmse,"
+           "resolved\n";
     for (const Point& p : points)
         out << p.scene << "," << p.variant << "," << p.path << "," << p.gpuMs << "," << p.minMs
             << "," << p.maxMs << "," << p.error.rmse << "," << p.error.p999 << "," << p.error.max
-            << "," << p.error.nanPixels << "\n";
+            << "," << p.error.nanPixels << "," << p.truthRmse << "," << (p.resolved ? 1 : 0)
+            << "\n";
     return out ? Status(Ok{}) : makeError("cannot write " + file);
 }
 

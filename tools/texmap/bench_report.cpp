@@ -144,6 +144,10 @@ std::string fixed(double v, int digits = 3) {
 }
 
 int listPlan(const std::vector<PlannedPoint>& plan) {
+    const ReferenceRequest truth;
+    std::printf("truth: %s, its own error from %s against it; resolved from %gx that error\n",
+                samplePatternName(truth).c_str(), samplePatternName(convergenceTwin(truth)).c_str(),
+                kResolvedFactor);
     std::string scene, knob;
     for (const PlannedPoint& p : plan) {
         if (p.sceneName != scene) std::printf("%s:\n", (scene = p.sceneName).c_str()), knob.clear();
@@ -173,15 +177,14 @@ Result<std::map<std::string, ReferenceResult>> references(
     std::map<std::string, ReferenceResult> out;
     for (const ReferenceRequest& r : requests) {
         const std::string id = requestId(r);
-        progress.startReference(fs::path(r.scenePath).stem().string() + " k" +
-                                std::to_string(r.samplesPerAxis));
+        progress.startReference(fs::path(r.scenePath).stem().string() + " " + samplePatternName(r));
         TEXMAP_TRY_ASSIGN(ReferenceResult result, cache.get(r));
         progress.finishReference();
         ++(result.fromCache ? counts.referencesFromCache : counts.referencesRendered);
         if (!result.discarded.empty()) ++counts.entriesDiscarded;
         progress.log(
             "reference " + fs::path(r.scenePath).stem().string() + " " + std::to_string(r.width) +
-            "x" + std::to_string(r.height) + " k" + std::to_string(r.samplesPerAxis) + ": " +
+            "x" + std::to_string(r.height) + " " + samplePatternName(r) + ": " +
             (result.fromCache ? "from the cache"
                               : "rendered in " + fixed(result.renderMs / 1000.0, 1) + " s") +
             " (" + result.key.substr(0, 12) + ")" +
@@ -261,6 +264,9 @@ Row pointRow(const PlannedPoint& p, const ReportOptions& o, int total, const Mea
     r["truth_ms"] = fixed(truth.renderMs, 0);
     r["conv_rmse_255"] = convergence ? fixed(convergence->rmse, 4) : "";
     r["conv_max_255"] = convergence ? fixed(convergence->max, 4) : "";
+    char phase[32];
+    std::snprintf(phase, sizeof phase, "%.10g", p.truth.samplePhase);
+    r["truth_phase"] = phase;
     return r;
 }
 
@@ -377,6 +383,13 @@ Status measureAll(const std::vector<PlannedPoint>& points, int total, const Repo
                 TEXMAP_TRY_ASSIGN(
                     convergence[id],
                     frameError(refs.at(requestId(convergenceTwin(p.truth))).frame, truth.frame));
+                progress.log(p.sceneName + ": the truth's own error (" +
+                             samplePatternName(convergenceTwin(p.truth)) + " against " +
+                             samplePatternName(p.truth) + ") at " + std::to_string(p.width) + "x" +
+                             std::to_string(p.height) + ": RMSE " + fixed(convergence[id].rmse, 4) +
+                             "/255, max " + fixed(convergence[id].max, 2) +
+                             "; resolved from RMSE " +
+                             fixed(kResolvedFactor * convergence[id].rmse, 4));
             }
             conv = &convergence[id];
         }

@@ -44,4 +44,12 @@ Result<ErrorStats> frameError(const Frame& actual, const Frame& expected) {
     return s;
 }
 
+bool resolvedAgainst(double rmse, double truthRmse) {
+    return std::isfinite(rmse) && std::isfinite(truthRmse) && rmse >= kResolvedFactor * truthRmse;
+}
+
+double sameSamplesTruthError() {
+    return 255.0 * (1.055 / 2.4) * std::ldexp(1.0, -24);
+}
+
 }  // namespace texmap::report

@@ -1,6 +1,7 @@
 #include "report_output.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,17 +10,19 @@
 #include <sstream>
 
 #include "atomic_file.h"
+#include "report_error.h"
 
 namespace texmap::report {
 
 const std::vector<std::string> kColumns = {
-    "point",           "points_total",  "shard",        "scene",      "knob",
-    "truth",           "setting",       "group",        "x",          "width",
-    "height",          "spp",           "overrides",    "defects",    "frames",
-    "gpu_ms",          "gpu_ms_q1",     "gpu_ms_q3",    "gpu_ms_min", "gpu_ms_max",
-    "wall_ms",         "build_ms",      "point_ms",     "rmse_255",   "p999_255",
-    "max_255",         "nan_pixels",    "truth_k",      "truth_ms",   "truth_key",
-    "truth_overrides", "conv_rmse_255", "conv_max_255", "pareto"};
+    "point",           "points_total",  "shard",        "scene",       "knob",
+    "truth",           "setting",       "group",        "x",           "width",
+    "height",          "spp",           "overrides",    "defects",     "frames",
+    "gpu_ms",          "gpu_ms_q1",     "gpu_ms_q3",    "gpu_ms_min",  "gpu_ms_max",
+    "wall_ms",         "build_ms",      "point_ms",     "rmse_255",    "p999_255",
+    "max_255",         "nan_pixels",    "truth_k",      "truth_ms",    "truth_key",
+    "truth_overrides", "conv_rmse_255", "conv_max_255", "truth_phase", "truth_rmse_255",
+    "resolved",        "pareto"};
 
 namespace {
 
@@ -148,7 +151,41 @@ Result<Table> mergeTables(const std::vector<Table>& shards) {
     return merged;
 }
 
+void markResolved(Table& table) {
+    // The truth's own error of each scene at each size: its fixed truth's twin estimate.
+    std::map<std::string, std::string> sceneTruthError;
+    auto sceneSize = [](const Row& r) {
+        return field(r, "scene") + " " + field(r, "width") + "x" + field(r, "height");
+    };
+    for (const Row& r : table.rows)
+        if (field(r, "truth") == "fixed" && !field(r, "conv_rmse_255").empty())
+            sceneTruthError.emplace(sceneSize(r), field(r, "conv_rmse_255"));
+    for (Row& r : table.rows) {
+        double truthError = std::nan("");
+        if (field(r, "truth") == "same-samples") {
+            truthError = sameSamplesTruthError();
+        } else if (!field(r, "conv_rmse_255").empty()) {
+            truthError = number(r, "conv_rmse_255");
+        } else if (auto it = sceneTruthError.find(sceneSize(r)); it != sceneTruthError.end()) {
+            // A finest-setting or own-setting truth: the same sample pattern on the same scene
+            // at the same size as the fixed truth, whose estimate stands for it (their twins
+            // would cost a quarter of the dearest truths again).
+            truthError = std::strtod(it->second.c_str(), nullptr);
+        }
+        if (std::isnan(truthError)) {
+            r["truth_rmse_255"] = "";
+            r["resolved"] = "";  // not known: no estimate of the truth's own error
+            continue;
+        }
+        char text[32];
+        std::snprintf(text, sizeof text, "%.4g", truthError);
+        r["truth_rmse_255"] = text;
+        r["resolved"] = resolvedAgainst(number(r, "rmse_255"), truthError) ? "1" : "0";
+    }
+}
+
 void markPareto(Table& table) {
+    markResolved(table);
     // The scene's main size: the largest drawn (anisotropy is drawn smaller).
     std::map<std::string, double> mainPixels;
     for (const Row& r : table.rows)
@@ -156,7 +193,7 @@ void markPareto(Table& table) {
             std::max(mainPixels[field(r, "scene")], number(r, "width") * number(r, "height"));
     auto eligible = [&](const Row& r) {
         const std::string& truth = field(r, "truth");
-        return (truth == "fixed" || truth == "finest") &&
+        return (truth == "fixed" || truth == "finest") && field(r, "resolved") == "1" &&
                number(r, "width") * number(r, "height") == mainPixels[field(r, "scene")];
     };
     for (Row& r : table.rows) {
@@ -175,36 +212,50 @@ void markPareto(Table& table) {
     }
 }
 
-std::string markdownReport(const Table& table) {
-    std::ostringstream md;
-    char line[512];
-    md << "# texmap: error against run time\n\n"
-          "Errors are in 1/255 of the sRGB-encoded value (one step of an 8-bit PNG), against each "
-          "point's truth (README, \"Error against run time\"). GPU time: median of the warm "
-          "frames' timestamps, [quartiles].\n";
-    std::string scene;
-    std::vector<const Row*> front;
-    auto flushFront = [&] {
-        if (scene.empty()) return;
-        md << "\nPareto front (" << scene << "):";
-        for (const Row* r : front)
-            md << " " << field(*r, "knob") << " = " << field(*r, "setting") << " ("
-               << field(*r, "gpu_ms") << " ms, RMSE " << field(*r, "rmse_255") << ");";
-        md << "\n";
-        front.clear();
-    };
-    for (const Row& r : table.rows) {
-        if (field(r, "scene") != scene) {
-            flushFront();
-            scene = field(r, "scene");
-            md << "\n## " << scene << "\n\n"
-               << "| knob | setting | size | GPU ms | wall ms | RMSE | p99.9 | max | NaN | truth "
-                  "| truth k4-k8 RMSE / max |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-        }
+namespace {
+
+// The scene's truth and its own error, per size of its fixed truth (anisotropy is drawn
+// smaller).
+std::string truthLine(const std::vector<const Row*>& rows) {
+    std::ostringstream out;
+    std::set<std::string> sizes;
+    for (const Row* r : rows) {
+        if (field(*r, "truth") != "fixed" || field(*r, "conv_rmse_255").empty()) continue;
+        const std::string size = field(*r, "width") + "x" + field(*r, "height");
+        if (!sizes.insert(size).second) continue;
+        const int k = std::atoi(field(*r, "truth_k").c_str());
+        out << (sizes.size() == 1 ? "Truth: " : "; ") << k << " x " << k
+            << " samples per pixel (phase " << field(*r, "truth_phase") << ") at " << size
+            << ", its own error (" << k / 2 << " x " << k / 2
+            << " of its samples against all) RMSE " << field(*r, "conv_rmse_255") << " / max "
+            << field(*r, "conv_max_255") << ": resolved from RMSE "
+            << std::strtod(field(*r, "conv_rmse_255").c_str(), nullptr) * kResolvedFactor;
+    }
+    if (sizes.empty()) return "Truth: no estimate of its own error in this run (no fixed knob).\n";
+    out << ".\n";
+    return out.str();
+}
+
+const char* resolvedCell(const Row& r) {
+    const std::string& v = field(r, "resolved");
+    return v == "1" ? "yes" : v == "0" ? "**no**" : "?";
+}
+
+void sceneSection(std::ostringstream& md, const std::string& scene,
+                  const std::vector<const Row*>& rows) {
+    char line[640];
+    md << "\n## " << scene << "\n\n"
+       << truthLine(rows) << "\n"
+       << "| knob | setting | size | GPU ms | wall ms | RMSE | p99.9 | max | NaN | truth | truth's "
+          "own RMSE / max | resolved |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<const Row*> front, unresolved;
+    for (const Row* row : rows) {
+        const Row& r = *row;
         if (field(r, "pareto") == "1") front.push_back(&r);
+        if (field(r, "resolved") != "1") unresolved.push_back(&r);
         std::snprintf(
             line, sizeof line,
-            "| %s | %s%s | %sx%s | %s [%s-%s] | %s | %s | %s | %s | %s | %s k%s | %s / %s "
+            "| %s | %s%s | %sx%s | %s [%s-%s] | %s | %s | %s | %s | %s | %s k%s | %s / %s | %s "
             "|\n",
             field(r, "knob").c_str(), field(r, "setting").c_str(),
             field(r, "pareto") == "1" ? " **(Pareto)**" : "", field(r, "width").c_str(),
@@ -212,11 +263,48 @@ std::string markdownReport(const Table& table) {
             field(r, "gpu_ms_q3").c_str(), field(r, "wall_ms").c_str(),
             field(r, "rmse_255").c_str(), field(r, "p999_255").c_str(), field(r, "max_255").c_str(),
             field(r, "nan_pixels").c_str(), field(r, "truth").c_str(), field(r, "truth_k").c_str(),
-            field(r, "conv_rmse_255").empty() ? "-" : field(r, "conv_rmse_255").c_str(),
-            field(r, "conv_max_255").empty() ? "-" : field(r, "conv_max_255").c_str());
+            field(r, "truth_rmse_255").empty() ? "-" : field(r, "truth_rmse_255").c_str(),
+            field(r, "conv_max_255").empty() ? "-" : field(r, "conv_max_255").c_str(),
+            resolvedCell(r));
         md << line;
     }
-    flushFront();
+    md << "\nPareto front (" << scene << ", resolved points only):";
+    for (const Row* r : front)
+        md << " " << field(*r, "knob") << " = " << field(*r, "setting") << " ("
+           << field(*r, "gpu_ms") << " ms, RMSE " << field(*r, "rmse_255") << ");";
+    md << "\n";
+    if (unresolved.empty()) return;
+    md << "\nUnresolved (" << scene << ": RMSE under " << kResolvedFactor
+       << "x the truth's own error, on no front):";
+    for (const Row* r : unresolved)
+        md << " " << field(*r, "knob") << " = " << field(*r, "setting") << " (RMSE "
+           << field(*r, "rmse_255") << " against the truth's own "
+           << (field(*r, "truth_rmse_255").empty() ? "?" : field(*r, "truth_rmse_255")) << ");";
+    md << "\n";
+}
+
+}  // namespace
+
+std::string markdownReport(const Table& table) {
+    std::ostringstream md;
+    md << "# texmap: error against run time\n\n"
+          "Errors are in 1/255 of the sRGB-encoded value (one step of an 8-bit PNG), against each "
+          "point's truth (README, \"Error against run time\"). GPU time: median of the warm "
+          "frames' timestamps, [quartiles]. A point is resolved when its RMSE is at least "
+       << kResolvedFactor
+       << "x the truth's own error (docs/report/reading-the-plots.md): the Pareto fronts hold "
+          "resolved points only.\n";
+    std::string scene;
+    std::vector<const Row*> rows;
+    for (const Row& r : table.rows) {
+        if (field(r, "scene") != scene && !rows.empty()) {
+            sceneSection(md, scene, rows);
+            rows.clear();
+        }
+        scene = field(r, "scene");
+        rows.push_back(&r);
+    }
+    if (!rows.empty()) sceneSection(md, scene, rows);
     return md.str();
 }
 

@@ -26,9 +26,17 @@ Result<Table> readCsv(const std::string& path);
 // Error naming the missing ones), sorted by point.
 Result<Table> mergeTables(const std::vector<Table>& shards);
 
-// Marks the Pareto front of each scene (column "pareto" = 1, else 0): among the points drawn at
-// the scene's main size whose truth is "fixed" or "finest" (the error against the scene's ideal
-// picture), those that no other point beats in both median GPU time and RMSE.
+// Marks whether each point's RMSE is resolved by its truth (report_error.h, resolvedAgainst):
+// column "truth_rmse_255" gets the truth's own error (the row's own twin estimate, else that of
+// the scene's fixed truth at the same size, the same sample pattern; for a same-samples truth
+// sameSamplesTruthError()), and "resolved" 1 or 0 (empty where no estimate is known).
+void markResolved(Table& table);
+
+// Marks the resolution (markResolved), then the Pareto front of each scene (column "pareto" = 1,
+// else 0): among the resolved points drawn at the scene's main size whose truth is "fixed" or
+// "finest" (the error against the scene's ideal picture), those that no other such point beats
+// in both median GPU time and RMSE. An unresolved point is on no front: its error is not known
+// to better than the truth's own.
 void markPareto(Table& table);
 
 // A Markdown document: per scene the truth's convergence, a table of every point, and the Pareto

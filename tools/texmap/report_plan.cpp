@@ -29,9 +29,11 @@ ReferenceRequest truthFor(const SceneSource& scene, const Knob& knob, const Knob
         case Truth::Own:
             add(point.overrides);
             break;
-        case Truth::SameSamples:
+        case Truth::SameSamples:  // the GPU's own positions (gpuSampleOffsets)
             r.overrides = point.overrides;
             r.samplesPerAxis = point.samplesPerAxis;
+            r.samplePhase = 0.5;
+            r.mirroredPhase = false;
             break;
     }
     return r;
@@ -46,7 +48,7 @@ bool wanted(const PlanOptions& options, const Knob& knob) {
 
 std::string requestId(const ReferenceRequest& r) {
     std::string id = r.scenePath + "|" + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                     "|k" + std::to_string(r.samplesPerAxis);
+                     "|" + samplePatternName(r);
     for (const std::string& o : r.overrides) id += "|" + o;
     return id;
 }
@@ -54,6 +56,8 @@ std::string requestId(const ReferenceRequest& r) {
 ReferenceRequest convergenceTwin(const ReferenceRequest& truth) {
     ReferenceRequest twin = truth;
     twin.samplesPerAxis = kConvergenceSamplesPerAxis;
+    twin.samplePhase = kConvergenceSamplePhase;
+    twin.mirroredPhase = kConvergenceMirroredPhase;
     return twin;
 }
 
@@ -78,6 +82,13 @@ Result<std::vector<PlannedPoint>> planReport(const PlanOptions& options) {
                 planned.width = std::max(1, options.width / knob.sizeDivisor);
                 planned.height = std::max(1, options.height / knob.sizeDivisor);
                 planned.truth = truthFor(scene, knob, p, all, planned.width, planned.height);
+                // A truth on the point's own sample positions judges the point's arithmetic, not
+                // its distance from the picture (issue 26): only the precision sweeps want that.
+                if (knob.truth != Truth::SameSamples &&
+                    sharesSamplePositions(planned.truth, p.samplesPerAxis))
+                    return makeError(planned.sceneName + ": " + knob.name + " = " + p.label +
+                                     ": its truth (" + samplePatternName(planned.truth) +
+                                     ") samples some of the point's own positions");
                 // The convergence of the scene's own truth (the Fixed knobs' truth, the one the
                 // plots draw): a Finest or Own truth differs from it only in the knob's setting,
                 // and its k = 4 twin would cost as much as the truth (a minute for the finest

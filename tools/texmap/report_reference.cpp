@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -181,6 +182,8 @@ Result<Frame> renderReference(const Scene& scene, const ReferenceRequest& r) {
     options.width = r.width;
     options.height = r.height;
     options.samplesPerAxis = r.samplesPerAxis;
+    options.samplePhase = r.samplePhase;
+    options.mirroredPhase = r.mirroredPhase;
     options.exactShapes = r.exactShapes;
     options.positionTolerance = 0.0;  // the picture only: no bounds
     options.footprintBounds = false;
@@ -195,6 +198,32 @@ Result<Frame> renderReference(const Scene& scene, const ReferenceRequest& r) {
 }
 
 }  // namespace
+
+std::string samplePatternName(const ReferenceRequest& r) {
+    char phase[32];
+    std::snprintf(phase, sizeof phase, "%.17g", r.samplePhase);
+    return std::to_string(r.samplesPerAxis) + "x" + std::to_string(r.samplesPerAxis) + " phase " +
+           phase + (r.mirroredPhase ? " mirrored" : "");
+}
+
+std::vector<glm::dvec2> referenceSampleOffsets(const ReferenceRequest& r) {
+    return reference::pixelSampleOffsets(r.samplesPerAxis, r.samplePhase, r.mirroredPhase);
+}
+
+std::vector<glm::dvec2> gpuSampleOffsets(int k) {
+    std::vector<glm::dvec2> offsets;
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) offsets.emplace_back((i + 0.5) / k, (j + 0.5) / k);
+    return offsets;
+}
+
+bool sharesSamplePositions(const ReferenceRequest& request, int gpuSamplesPerAxis) {
+    const std::vector<glm::dvec2> gpu = gpuSampleOffsets(gpuSamplesPerAxis);
+    for (const glm::dvec2& a : referenceSampleOffsets(request))
+        for (const glm::dvec2& b : gpu)
+            if (std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9) return true;
+    return false;
+}
 
 std::string defaultReferenceCacheDir() {
     if (const char* env = std::getenv("TEXMAP_REFERENCE_CACHE"); env && *env) return env;
@@ -218,6 +247,7 @@ Result<std::string> ReferenceCache::key(const ReferenceRequest& r) const {
     for (const std::string& o : r.overrides) h.add(o);
     h.add(std::to_string(r.width) + "x" + std::to_string(r.height) + " k" +
           std::to_string(r.samplesPerAxis) + (r.exactShapes ? " exact" : ""));
+    h.add(samplePatternName(r));
     for (const std::string& file : sceneFiles(scene)) {
         std::string content;
         if (!readFile(file, content)) return makeError(file + ": cannot read");
