@@ -69,7 +69,7 @@ TEST_F(Cli, ReferenceAndCompareAgreeWithTheRender) {
 TEST_F(Cli, MissingSceneFile) {
     const std::string out = path("x.png");
     CommandResult run = texmap("render '" + path("absent.json") + "' --out '" + out + "'");
-    expectCleanFailure(run, out, {path("absent.json"), "no such file"});
+    expectCleanFailure(run, out, {path("absent.json"), "cannot open scene file: file not found"});
 }
 
 TEST_F(Cli, MalformedJsonNamesTheLine) {

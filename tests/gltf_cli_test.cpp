@@ -38,7 +38,7 @@ const BrokenModel kBrokenModels[] = {
     {"IncorrectVertexArrays/Cube.gltf",
      "bufferViews[2]: bytes 504..936 lie outside buffers[0] (514 bytes)"},
     {"MissingBin/BoxTextured.gltf",
-     "buffers[0].uri: \"BoxTextured0.bin\": no such file next to the model"},
+     "buffers[0].uri: \"BoxTextured0.bin\": file not found (next to the model: "},
     {"SchemaFailures/sceneWrongType.gltf", "scene: must be an index into scenes, got string"},
     {"TestNoRootNode/NoScene.gltf", "scene: 0 is not a valid index (the file has 0 scenes)"},
     {"TestNoRootNode/SceneWithoutNodes.gltf", "scenes[0]: nothing to draw"},
@@ -58,6 +58,18 @@ const BrokenModel kBrokenModels[] = {
      "bufferViews[0].buffer: 0 is not a valid index"},
     {"tinygltf-tests/issue-416.gltf", "asset.version: \"\" is not a glTF 2.x version"},
     {"tinygltf-tests/issue-492.glb", "scenes[0]: nothing to draw"},
+    {"AttributeSets/TexcoordOneWithoutZero.gltf",
+     "meshes[0].primitives[0].attributes.TEXCOORD_1: there is no TEXCOORD_0: the sets of an "
+     "indexed attribute MUST start at 0 and be consecutive (glTF 2.0 §3.7.2.1)"},
+    {"AttributeSets/ColorGap.gltf",
+     "meshes[0].primitives[0].attributes.COLOR_2: there is no COLOR_1"},
+    {"AttributeSets/TexcoordLeadingZero.gltf",
+     "meshes[0].primitives[0].attributes.TEXCOORD_01: the set index must be a decimal number "
+     "without leading zeroes"},
+    {"AttributeSets/TexcoordWithoutSet.gltf",
+     "meshes[0].primitives[0].attributes.TEXCOORD: must be TEXCOORD_<set index>"},
+    {"AttributeSets/WeightsWithoutZero.gltf",
+     "meshes[0].primitives[0].attributes.WEIGHTS_1: there is no WEIGHTS_0"},
 };
 
 // Valid glTF that once crashed TinyGLTF (the folder's README): they must render.
@@ -100,6 +112,20 @@ TEST_F(GltfCli, BrokenModelAsCameraSource) {
         test::runTexmap("render '" + scene + "' --size 32x24 --out '" + out + "'");
     EXPECT_EQ(run.exitCode, 1) << run.output;
     expectCleanFailure(run, out, {scene + ": camera.gltf: ", model + ": meshes[0]"});
+}
+
+// The loader's notes reach the user: a model without UVs says so on stderr (the CPU reference,
+// so no device is needed).
+TEST_F(GltfCli, TheModelsNotesArePrinted) {
+    const std::string model = kModels + "cameras/Cameras.gltf";
+    const std::string scene = write("notes.json", sceneFor(model)), out = path("notes.exr");
+    const test::CommandResult run =
+        test::runTexmap("reference '" + scene + "' --size 8x6 --out '" + out + "'");
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("texmap: note: " + scene + ": objects[0].mesh.gltf: " + model +
+                              ": 1 of 1 drawn primitives have no TEXCOORD_0"),
+              std::string::npos)
+        << run.output;
 }
 
 TEST_F(GltfCli, MissingModelFileNamesTheKeyAndPath) {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <system_error>
 
+#include "file_access.h"
 #include "json_reader.h"  // srgbToLinear, linearToSrgb
 
 namespace texmap {
@@ -174,8 +175,8 @@ Result<Frame> readFrame(const std::string& path) {
     if (!srgb && !linear)
         return makeError(path + ": cannot open image: unsupported extension '" + ext +
                          "' (supported: .png, .jpg, .jpeg, .exr, .hdr)");
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return makeError(path + ": cannot open image: no such file");
+    if (auto why = unreadableFileReason(path))
+        return makeError(path + ": cannot open image: " + *why);
 
     // Keep straight alpha as stored: OIIO's PNG reader would otherwise premultiply.
     OIIO::ImageSpec config;

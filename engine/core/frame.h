@@ -29,7 +29,9 @@ const char* boundRuleName(int index);  // index i names bit 1 << i
 struct Frame {
     int width = 0;
     int height = 0;
-    std::vector<glm::vec4> rgba;   // linear, width * height, row-major from the top row
+    // Linear, width * height, row-major from the top row. Rendered frames: alpha is the coverage,
+    // the fraction of the pixel's samples where a surface was drawn (0 for the background).
+    std::vector<glm::vec4> rgba;
     std::vector<uint32_t> region;  // empty, or width * height region ids (reference frames)
     // Empty, or per pixel the least and greatest legal value of each channel (reference frames):
     // at a discontinuity, what the scene shows within the rasterizer's position error of the

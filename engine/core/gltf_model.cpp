@@ -22,6 +22,7 @@
 #include <tuple>
 #include <utility>
 
+#include "file_access.h"
 #include "json_reader.h"
 
 namespace texmap {
@@ -242,6 +243,7 @@ class SchemaCheck {
     Status textureInfo(const json& obj, const char* key, const std::string& path,
                        bool normal) const;
     Status accessorRefs(const json& obj, const std::string& path) const;
+    Status attributeSets(const json& attributes, const std::string& path) const;
 
     Status asset();
     Status extensions();
@@ -526,6 +528,46 @@ Status SchemaCheck::accessorRefs(const json& obj, const std::string& path) const
     return Ok{};
 }
 
+// glTF 2.0 §3.7.2.1: "TEXCOORD_n, COLOR_n, JOINTS_n, and WEIGHTS_n attribute semantic property
+// names MUST be of the form [semantic]_[set_index]" and "All indices for indexed attribute
+// semantics MUST start with 0 and be consecutive positive integers: TEXCOORD_0, TEXCOORD_1, etc.
+// Indices MUST NOT use leading zeroes to pad the number of digits". A MUST broken is an invalid
+// file, refused like every other (docs/input-rules.md): TEXCOORD_1 without TEXCOORD_0 would
+// otherwise draw with UVs of 0 where the author meant set 1.
+Status SchemaCheck::attributeSets(const json& attributes, const std::string& path) const {
+    static const char* const kIndexed[] = {"TEXCOORD", "COLOR", "JOINTS", "WEIGHTS"};
+    for (const char* semantic : kIndexed) {
+        const std::string prefix = std::string(semantic) + "_";
+        std::set<uint64_t> sets;
+        for (auto it = attributes.begin(); it != attributes.end(); ++it) {
+            const std::string& name = it.key();
+            if (name == semantic)
+                return fail(jsonKeyPath(path, name),
+                            "must be " + prefix + "<set index> (glTF 2.0 §3.7.2.1)");
+            if (name.compare(0, prefix.size(), prefix) != 0) continue;
+            const std::string digits = name.substr(prefix.size());
+            const bool decimal = !digits.empty() && digits.size() <= 9 &&
+                                 std::all_of(digits.begin(), digits.end(),
+                                             [](char c) { return c >= '0' && c <= '9'; });
+            if (!decimal || (digits.size() > 1 && digits[0] == '0'))
+                return fail(jsonKeyPath(path, name),
+                            "the set index must be a decimal number without leading zeroes (glTF "
+                            "2.0 §3.7.2.1)");
+            sets.insert(std::stoull(digits));
+        }
+        // The sets are 0..k-1 exactly when the largest is one less than their count.
+        if (sets.empty() || *sets.rbegin() + 1 == sets.size()) continue;
+        uint64_t missing = 0;
+        while (sets.count(missing)) ++missing;
+        const std::string present = prefix + std::to_string(*sets.upper_bound(missing));
+        return fail(jsonKeyPath(path, present),
+                    "there is no " + prefix + std::to_string(missing) +
+                        ": the sets of an indexed attribute MUST start at 0 and be consecutive "
+                        "(glTF 2.0 §3.7.2.1)");
+    }
+    return Ok{};
+}
+
 Status SchemaCheck::meshes() {
     TEXMAP_TRY(topArray("meshes"));
     const size_t n = count("meshes");
@@ -550,6 +592,7 @@ Status SchemaCheck::meshes() {
             const json* attributes = find(prim, "attributes");
             if (!attributes) return fail(jsonKeyPath(at, "attributes"), "required");
             TEXMAP_TRY(accessorRefs(*attributes, jsonKeyPath(at, "attributes")));
+            TEXMAP_TRY(attributeSets(*attributes, jsonKeyPath(at, "attributes")));
             TEXMAP_TRY(index(prim, "indices", at, "accessors", false));
             TEXMAP_TRY(index(prim, "material", at, "materials", false));
             TEXMAP_TRY(oneOf(prim, "mode", at, {0, 1, 2, 3, 4, 5, 6}));
@@ -875,11 +918,11 @@ Status checkBufferSources(const json& doc, const std::string& file, const std::s
         }
         const std::string name = tinygltfUrlDecode(uri);
         const fs::path path = fs::path(baseDir) / name;
-        std::error_code ec;
-        if (!fs::is_regular_file(path, ec))
+        if (auto why = unreadableFileReason(path))
             return makeError(jsonError(
                 file, at,
-                "\"" + uri + "\": no such file next to the model (" + path.string() + ")"));
+                "\"" + uri + "\": " + *why + " (next to the model: " + path.string() + ")"));
+        std::error_code ec;
         const uint64_t size = fs::file_size(path, ec);
         if (!ec && size != length)
             return makeError(jsonError(file, idx("buffers", i),
@@ -1040,6 +1083,22 @@ class Converter {
         return makeError(file_ + ": " + path + ": " + message);
     }
     void note(std::string s) { out_.notes.push_back(std::move(s)); }
+    // One note for the primitives whose UVs are zeros though their material has no texture (a
+    // textured one has its own note): a scene material mapped by uv reads one point there.
+    void noteUntexturedWithoutUvs() {
+        std::set<std::pair<size_t, size_t>> without, drawn;
+        for (const GltfPrimitive& p : out_.primitives) {
+            drawn.insert({p.meshIndex, p.primitiveIndex});
+            const GltfMaterial& m = out_.materials.at(p.material);
+            if (p.uvsMissing && !m.baseColorTexture && !m.normalTexture)
+                without.insert({p.meshIndex, p.primitiveIndex});
+        }
+        if (without.empty()) return;
+        const auto [mesh, prim] = *without.begin();
+        note(std::to_string(without.size()) + " of " + std::to_string(drawn.size()) +
+             " drawn primitives have no TEXCOORD_0 (the first: " + idx("meshes", mesh) + "." +
+             idx("primitives", prim) + "): their UVs are 0");
+    }
 
     Result<std::span<const uint8_t>> viewBytes(int view, const std::string& what) const;
     Result<Values> readAccessor(int accessor, const std::string& what, int components,
@@ -1325,10 +1384,16 @@ Result<TextureImage> Converter::decodeImage(size_t image, ColorRole role) {
         }
         const std::string label =
             path + (im.uri.empty() || im.uri.rfind("data:", 0) == 0 ? "" : " \"" + im.uri + "\"");
-        if (bytes.empty())
-            return fail(label, options_.allowExternalFiles
-                                   ? "the image could not be read (no such file next to the model?)"
-                                   : "external files are not allowed here");
+        if (bytes.empty()) {
+            if (!options_.allowExternalFiles)
+                return fail(label, "external files are not allowed here");
+            if (!im.uri.empty() && im.uri.rfind("data:", 0) != 0) {
+                const fs::path file = fs::path(ctx_.baseDir) / tinygltfUrlDecode(im.uri);
+                if (auto why = unreadableFileReason(file))
+                    return fail(label, *why + " (next to the model: " + file.string() + ")");
+            }
+            return fail(label, "the image could not be read");
+        }
         // §3.8.3: PNG or JPEG, told apart by their first bytes.
         static const uint8_t png[8] = {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A};
         const char* ext = nullptr;
@@ -1978,6 +2043,7 @@ Status Converter::run() {
                         : "nodes \"" + options_.node + "\"",
                     "nothing to draw: no triangle mesh primitives in the loaded nodes");
 
+    noteUntexturedWithoutUvs();
     for (const std::string& e : model_.extensionsUsed)
         if (e != "KHR_texture_transform" && e != "KHR_mesh_quantization")
             note("extension " + e + " is used by the file but not supported: ignored");
@@ -2081,9 +2147,8 @@ Result<GltfModel> parseGltfModel(std::span<const uint8_t> bytes, const std::stri
 }
 
 Result<GltfModel> loadGltfModel(const std::string& path, const GltfLoadOptions& options) {
+    if (auto why = unreadableFileReason(path)) return makeError(path + ": " + *why);
     std::error_code ec;
-    if (!fs::exists(path, ec)) return makeError(path + ": no such file");
-    if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
     const auto size = fs::file_size(path, ec);
     if (ec) return makeError(path + ": cannot read: " + ec.message());
     if (size > kMaxFileBytes) return makeError(path + ": larger than 2 GiB");

@@ -324,6 +324,39 @@ json triangleModel(const Bin& bin, size_t positions) {
     return doc;
 }
 
+// A primitive without UVs gets zeros and a note, with or without a texture on its material
+// (gltf_model.h); sets of an indexed attribute that start at 0 and are consecutive load.
+TEST(GltfModel, MissingUvsAreNotedAndConsecutiveSetsLoad) {
+    Bin bin;
+    const size_t p = bin.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const size_t t = bin.add<float>({0, 0, 1, 0, 0, 1});
+    json doc = triangleModel(bin, p);
+    doc["nodes"] = json::array({{{"mesh", 0}}});
+    doc["scenes"] = json::array({{{"nodes", {0}}}});
+    auto bare = parse(doc);
+    ASSERT_TRUE(bare.ok()) << bare.error().message;
+    EXPECT_TRUE(bare->primitives[0].uvsMissing);
+    EXPECT_TRUE(hasNote(*bare,
+                        "1 of 1 drawn primitives have no TEXCOORD_0 (the first: "
+                        "meshes[0].primitives[0]): their UVs are 0"));
+
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", t}, {"byteLength", 24}});
+    doc["accessors"].push_back(
+        {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+    doc["meshes"][0]["primitives"][0]["attributes"] = {
+        {"POSITION", 0}, {"TEXCOORD_0", 1}, {"TEXCOORD_1", 1}, {"COLOR_0", 0}};
+    auto sets = parse(doc);
+    ASSERT_TRUE(sets.ok()) << sets.error().message;
+    EXPECT_FALSE(sets->primitives[0].uvsMissing);
+    EXPECT_FALSE(hasNote(*sets, "TEXCOORD"));
+    EXPECT_EQ(sets->primitives[0].mesh->uvs[1], glm::vec2(1, 0));
+    // The same file without its TEXCOORD_0 is refused (glTF 2.0 §3.7.2.1, a MUST).
+    doc["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_0");
+    EXPECT_TRUE(failsWith(parse(doc),
+                          "inline.gltf: meshes[0].primitives[0].attributes.TEXCOORD_1: there is no "
+                          "TEXCOORD_0"));
+}
+
 TEST(GltfModel, NodeTransformsComposeInDouble) {
     Bin bin;
     const size_t p = bin.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0});
@@ -945,7 +978,8 @@ TEST(GltfModel, BrokenCorpus) {
         {"IncorrectVertexArrays/Cube.gltf",
          "Cube.gltf: bufferViews[2]: bytes 504..936 lie outside buffers[0] (514 bytes)"},
         {"MissingBin/BoxTextured.gltf",
-         "BoxTextured.gltf: buffers[0].uri: \"BoxTextured0.bin\": no such file next to the model"},
+         "BoxTextured.gltf: buffers[0].uri: \"BoxTextured0.bin\": file not found (next to the "
+         "model: "},
         {"SchemaFailures/sceneWrongType.gltf",
          "sceneWrongType.gltf: scene: must be an index into scenes, got string"},
         {"TestNoRootNode/NoScene.gltf",
@@ -974,6 +1008,21 @@ TEST(GltfModel, BrokenCorpus) {
         {"tinygltf-tests/issue-416.gltf",
          "issue-416.gltf: asset.version: \"\" is not a glTF 2.x version"},
         {"tinygltf-tests/issue-492.glb", "issue-492.glb: scenes[0]: nothing to draw"},
+        {"AttributeSets/TexcoordOneWithoutZero.gltf",
+         "TexcoordOneWithoutZero.gltf: meshes[0].primitives[0].attributes.TEXCOORD_1: there is no "
+         "TEXCOORD_0: the sets of an indexed attribute MUST start at 0 and be consecutive (glTF "
+         "2.0 §3.7.2.1)"},
+        {"AttributeSets/ColorGap.gltf",
+         "ColorGap.gltf: meshes[0].primitives[0].attributes.COLOR_2: there is no COLOR_1"},
+        {"AttributeSets/TexcoordLeadingZero.gltf",
+         "TexcoordLeadingZero.gltf: meshes[0].primitives[0].attributes.TEXCOORD_01: the set index "
+         "must be a decimal number without leading zeroes"},
+        {"AttributeSets/TexcoordWithoutSet.gltf",
+         "TexcoordWithoutSet.gltf: meshes[0].primitives[0].attributes.TEXCOORD: must be "
+         "TEXCOORD_<set index>"},
+        {"AttributeSets/WeightsWithoutZero.gltf",
+         "WeightsWithoutZero.gltf: meshes[0].primitives[0].attributes.WEIGHTS_1: there is no "
+         "WEIGHTS_0"},
         {"regression/unassigned-skeleton.gltf", ""},
         {"regression/zero-sized-bin-chunk-issue-440.glb", ""},
         {"Extensions-issue97/test.gltf", ""},

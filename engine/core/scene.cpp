@@ -11,6 +11,7 @@
 #include <new>
 #include <optional>
 
+#include "file_access.h"
 #include "scene_meshes.h"
 
 namespace texmap {
@@ -374,9 +375,8 @@ Result<Scene> parseSceneText(const std::string& text, const std::string& path,
         if (!image.empty()) {
             std::filesystem::path p(image);
             if (p.is_relative()) p = base / p;
-            std::error_code ec;  // the throwing overload fails on, e.g., a name too long
-            if (!std::filesystem::is_regular_file(p, ec))
-                return env.errorAt("image", "file not found: " + p.string());
+            if (auto why = unreadableFileReason(p))
+                return env.errorAt("image", *why + ": " + p.string());
             scene.environment.image = p.string();
         }
         if (env.has("cube")) {
@@ -390,6 +390,7 @@ Result<Scene> parseSceneText(const std::string& text, const std::string& path,
                 "a material reflects (reflectance > 0): the environment cube is made from "
                 "environment.image, which the scene does not have");
     }
+    scene.notes = meshes.notes();
     return scene;
 }
 
@@ -428,14 +429,10 @@ Result<Scene> parseScene(const std::string& text, const std::string& path,
 }
 
 Result<Scene> loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-    std::error_code ec;  // the throwing overloads fail on, e.g., a name too long
-    if (std::filesystem::is_directory(path, ec))
-        return makeError(path + ": cannot open scene file: is a directory");
+    if (auto why = unreadableFileReason(path))
+        return makeError(path + ": cannot open scene file: " + *why);
     std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return makeError(path + ": cannot open scene file: " +
-                         (std::filesystem::exists(path, ec) ? "permission denied or not a file"
-                                                            : "no such file"));
+    if (!in) return makeError(path + ": cannot open scene file: is not readable");
     std::string text;
     try {
         text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

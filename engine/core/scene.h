@@ -70,6 +70,9 @@ struct Scene {
     glm::dvec3 ambient{0.0};
     Environment environment;
     uint64_t noiseSeed = 0;  // seed of the noise tables (engine/core/noise_tables.h)
+    // What was read but is worth a word: the glTF models' notes (gltf_model.h), each as
+    // "scene: key: model: note". The commands print them (docs/input-rules.md).
+    std::vector<std::string> notes;
 };
 
 // Reads and validates a scene. `overrides` are "key.path=value" strings applied to the JSON

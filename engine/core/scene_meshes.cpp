@@ -6,6 +6,7 @@
 #include <numeric>
 #include <set>
 
+#include "file_access.h"
 #include "flat_soup.h"
 #include "materials/gltf_material.h"
 
@@ -193,8 +194,7 @@ Result<std::shared_ptr<const GltfModel>> SceneMeshes::loadModel(const JsonReader
     std::string file;
     TEXMAP_TRY_ASSIGN(file, at.string(key));
     const fs::path path = scenePath(at, file);
-    std::error_code ec;  // the throwing overload fails on, e.g., a name too long
-    if (!fs::is_regular_file(path, ec)) return at.errorAt(key, "file not found: " + path.string());
+    if (auto why = unreadableFileReason(path)) return at.errorAt(key, *why + ": " + path.string());
     auto& slot = models_[{path.lexically_normal().string(), node}];
     if (slot) return slot;
     GltfLoadOptions options;
@@ -208,6 +208,8 @@ Result<std::shared_ptr<const GltfModel>> SceneMeshes::loadModel(const JsonReader
     for (const GltfPrimitive& p : model->primitives)
         if (distinct.insert(p.mesh.get()).second) triangles += p.mesh->triangleCount();
     TEXMAP_TRY(spend(at, key, triangles));
+    for (const std::string& note : model->notes)
+        notes_.push_back(at.errorAt(key, path.string() + ": " + note).message);
     slot = std::make_shared<const GltfModel>(std::move(model).value());
     return slot;
 }

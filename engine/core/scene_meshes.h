@@ -61,6 +61,8 @@ class SceneMeshes {
     // (GltfModel::cameras, in node order), by gltf_model.h's texmapCamera; no far plane where the
     // glTF camera has none.
     Result<Camera> camera(const JsonReader& camera);
+    // The loaded models' notes, each named by its scene key and model file (Scene::notes).
+    const std::vector<std::string>& notes() const { return notes_; }
 
   private:
     Result<ObjectMeshes> builtin(const JsonReader& owner, const JsonReader& mesh);
@@ -76,6 +78,7 @@ class SceneMeshes {
     std::map<const Mesh*, std::shared_ptr<const Mesh>> flats_;
     std::map<std::pair<const GltfModel*, size_t>, size_t> materials_;
     uint64_t triangles_ = 0;
+    std::vector<std::string> notes_;
 };
 
 // The inline mesh of {"triangles": {...}} (`r` is the value of "triangles"), named `name`.

@@ -232,6 +232,19 @@ TEST(SceneGltf, NodeSelectsASubtree) {
               std::string::npos);
 }
 
+// The model's notes reach the scene, named by the scene key and the model (the commands print
+// them): Cameras.gltf has no TEXCOORD_0.
+TEST(SceneGltf, TheModelsNotesReachTheScene) {
+    const std::string model = kModels + "cameras/Cameras.gltf";
+    auto scene = sceneWith(R"({"gltf": ")" + model + R"("})");
+    ASSERT_TRUE(scene) << scene.error().message;
+    bool noted = false;
+    for (const std::string& note : scene->notes)
+        noted |= note.rfind("/scenes/s.json: objects[0].mesh.gltf: " + model + ": ", 0) == 0 &&
+                 note.find("have no TEXCOORD_0") != std::string::npos;
+    EXPECT_TRUE(noted) << scene->notes.size() << " notes";
+}
+
 TEST(SceneGltf, ErrorsNameTheSceneKeyAndTheModel) {
     EXPECT_NE(errorOf(sceneWith(R"({"gltf": "missing.glb"})", ""))
                   .find("/scenes/s.json: objects[0].mesh.gltf: file not found: "

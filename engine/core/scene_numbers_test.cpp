@@ -156,12 +156,13 @@ TEST(SceneNumbers, ParsedDocumentEqualsNlohmannsOwn) {
     }
 }
 
-TEST(SceneNumbers, OverlongImageNameIsNotFoundNotAnException) {
-    // std::filesystem's throwing overloads fail with ENAMETOOLONG for a 300-byte file name.
+TEST(SceneNumbers, OverlongImageNameIsAnErrorNotAnException) {
+    // std::filesystem's throwing overloads fail with ENAMETOOLONG for a 300-byte file name; the
+    // message names that reason (core/file_access.h).
     EXPECT_EQ(
         errorOf(std::string("{") + kCamera + R"(, "objects": [], "environment": {"image": ")" +
                 std::string(300, 'b') + "\"}}")
-            .rfind("scene.json: environment.image: file not found: ", 0),
+            .rfind("scene.json: environment.image: is not readable: File name too long: ", 0),
         0u);
 }
 

@@ -1,6 +1,7 @@
 #include "surface_options.h"
 
 #include "displacement.h"
+#include "file_access.h"
 
 #include <cmath>
 #include <cstdio>
@@ -31,9 +32,8 @@ Result<std::string> readImageFile(const JsonReader& r) {
     TEXMAP_TRY_ASSIGN(std::string file, r.string("file"));
     std::filesystem::path path(file);
     if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
-    std::error_code ec;  // the throwing overload fails on, e.g., a name too long
-    if (!std::filesystem::is_regular_file(path, ec))
-        return r.errorAt("file", "file not found: " + path.string());
+    if (auto why = unreadableFileReason(path))
+        return r.errorAt("file", *why + ": " + path.string());
     return path.string();
 }
 

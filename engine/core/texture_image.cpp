@@ -10,6 +10,7 @@
 #include <memory>
 #include <system_error>
 
+#include "file_access.h"
 #include "json_reader.h"  // srgbToLinear
 
 namespace texmap {
@@ -68,9 +69,7 @@ size_t bytesPerTexel(TexelFormat f) {
 }
 
 Result<TextureImage> loadTextureImage(const std::string& path, ColorRole role) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) return openError(path, "no such file");
-    if (std::filesystem::is_directory(path, ec)) return openError(path, "is a directory");
+    if (auto why = unreadableFileReason(path)) return openError(path, *why);
 
     // Keep straight alpha as stored: OIIO's PNG reader would otherwise premultiply colour, and
     // 8-bit texels must reach the GPU unchanged.

@@ -62,11 +62,11 @@ Result<Frame> OffscreenTarget::frame() const {
         return makeError("read-back into a Frame needs an RGBA32F target");
     Frame frame(int(color_.desc.width), int(color_.desc.height));
     std::memcpy(frame.rgba.data(), readBack_.mapped, frame.rgba.size() * sizeof(glm::vec4));
+    // The target's alpha is the coverage (surfaces write 1, the clear and the background 0): kept,
+    // so that a written EXR's alpha says where a surface is (docs/input-rules.md, "EXR alpha").
     frame.coverage.resize(frame.rgba.size());
-    for (size_t i = 0; i < frame.rgba.size(); ++i) {
+    for (size_t i = 0; i < frame.rgba.size(); ++i)
         frame.coverage[i] = frame.rgba[i].a > 0.5f ? 1 : 0;
-        frame.rgba[i].a = 1.0f;
-    }
     return frame;
 }
 

@@ -793,19 +793,21 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     auto renderRow = [&](int y) {
         for (int x = 0; x < width; ++x) {
             glm::dvec3 sum(0.0);
+            int hits = 0;  // alpha: the fraction of the samples that see a surface (coverage)
             uint32_t region = kBackgroundRegion;
             for (int j = 0; j < k; ++j) {
                 for (int i = 0; i < k; ++i) {
                     const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
                     const Sample s = tracer.trace(px, py, width, height, k);
                     sum += s.color;
+                    hits += s.hit ? 1 : 0;
                     if (i == 0 && j == 0)
                         region = s.region;
                     else if (s.region != region)
                         region = kMixedRegion;
                 }
             }
-            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), 1.0f);
+            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), float(hits) / float(k * k));
             frame.region[size_t(y) * width + x] = region;
         }
     };

@@ -71,13 +71,14 @@ struct Options {
 // `options` with the compute path's rules: exact shapes and the ray-differential footprint.
 Options computePathOptions(Options options);
 
-// Renders the scene: linear RGBA (alpha 1) and a region id per pixel. The result is the same,
+// Renders the scene: linear RGB, alpha the fraction of the pixel's samples that see a surface
+// (0 for background, as the GPU's coverage), and a region id per pixel. The result is the same,
 // bit for bit, for any thread count.
 Result<Frame> render(const Scene& scene, const Options& options);
 
 // What one camera ray sees, in double precision (before the frame's float storage).
 struct Sample {
-    glm::dvec3 color{0.0};  // linear RGB; alpha is always 1
+    glm::dvec3 color{0.0};  // linear RGB (the frame's alpha counts the samples with `hit`)
     uint32_t region = kBackgroundRegion;
     bool hit = false;
     // The rest only for a hit.

@@ -426,6 +426,31 @@ TEST(Reference, HardStripesHaveRegionsSmoothStripesOne) {
     EXPECT_EQ(*ids.begin(), hitRegion(0, 0, 0));
 }
 
+// Alpha is the coverage: the fraction of a pixel's k x k samples that see a surface, so a
+// silhouette pixel with 4 x 4 samples has alpha n / 16, 0 < n < 16, and the hit count agrees
+// with the samples traced one by one.
+TEST(Reference, AlphaIsTheFractionOfSamplesThatSeeASurface) {
+    const Scene scene = parse(R"({"camera": {"position": [0, 0, 5], "fov": 40},
+        "objects": [{"mesh": "sphere", "transform": {"scale": 0.5},
+                     "material": {"kind": "tiles", "size": 1, "colors": [[1, 0, 0], [0, 1, 0]]}}],
+        "environment": {"color": [0.3, 0.2, 0.1]}})");
+    const int w = 20, h = 15, k = 4;
+    Frame frame = renderOk(scene, {.width = w, .height = h, .samplesPerAxis = k});
+    auto tracer = Tracer::create(scene, nullptr, 1);
+    ASSERT_TRUE(tracer) << tracer.error().message;
+    int partial = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int hits = 0;
+            for (int j = 0; j < k; ++j)
+                for (int i = 0; i < k; ++i)
+                    hits += tracer->trace(x + (i + 0.5) / k, y + (j + 0.5) / k, w, h, k).hit;
+            EXPECT_EQ(frame.at(x, y).a, float(hits) / 16.0f) << x << ", " << y;
+            partial += hits > 0 && hits < 16;
+        }
+    EXPECT_GT(partial, 0) << "no silhouette pixel: the test sees only 0 and 1";
+}
+
 TEST(Reference, BackgroundPixelsGetRegionZeroAndTheEnvironmentColour) {
     const Scene scene = parse(R"({"camera": {"position": [0, 0, 5], "fov": 40},
         "objects": [{"mesh": "sphere", "transform": {"scale": 0.5},
@@ -436,9 +461,11 @@ TEST(Reference, BackgroundPixelsGetRegionZeroAndTheEnvironmentColour) {
     for (auto [x, y] :
          std::vector<std::pair<int, int>>{{0, 0}, {39, 0}, {0, 29}, {39, 29}, {2, 15}}) {
         EXPECT_EQ(frame.region[y * 40 + x], kBackgroundRegion);
-        EXPECT_EQ(frame.at(x, y), glm::vec4(0.3f, 0.2f, 0.1f, 1.0f));
+        // The background's colour, and alpha 0: no surface covers it (coverage alpha).
+        EXPECT_EQ(frame.at(x, y), glm::vec4(0.3f, 0.2f, 0.1f, 0.0f));
     }
     EXPECT_NE(frame.region[15 * 40 + 20], kBackgroundRegion);
+    EXPECT_EQ(frame.at(20, 15).a, 1.0f);
     for (uint32_t id : frame.region) EXPECT_LT(id, 1u << 24);
 }
 
@@ -647,7 +674,7 @@ TEST(ReferenceEnvironment, BackgroundUsesTheImageTimesIntensity) {
         s.camera.target = target;
         Frame frame = renderOk(s, {.width = 1, .height = 1, .environment = &image});
         EXPECT_EQ(frame.region[0], kBackgroundRegion);
-        EXPECT_EQ(frame.at(0, 0).a, 1.0f);
+        EXPECT_EQ(frame.at(0, 0).a, 0.0f);  // the environment is background: no coverage
         return glm::dvec3(glm::vec3(frame.at(0, 0)));
     };
     expectNear(look({-1, 0, 0}), 2.0 * a, 1e-6);                      // u = 0.25

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cli.h"
+#include "core/frame.h"
 
 namespace texmap::cli {
 
@@ -11,5 +12,11 @@ int commandExplain(const Args& a);
 int commandReference(const Args& a);
 int commandCompare(const Args& a);
 int commandDevices();
+// Writes a rendered frame as render, reference and render --watch do (render.cpp): an EXR keeps
+// the coverage alpha (0 background, 1 surface, the fraction of the samples between); a PNG is
+// opaque, a picture to look at (docs/input-rules.md, "EXR alpha").
+Status writeCapture(const std::string& path, Frame frame);
+// Prints each of the scene's notes (Scene::notes) to stderr as "texmap: note: ..." (render.cpp).
+void printSceneNotes(const Scene& scene);
 
 }  // namespace texmap::cli

@@ -18,6 +18,7 @@ int commandReference(const Args& a) {
         return fail("reference takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    printSceneNotes(*scene);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".ref.exr" : a.out;
     Frame environment;
     reference::Options options;
@@ -37,7 +38,7 @@ int commandReference(const Args& a) {
     auto frame = reference::render(*scene, options);
     if (!frame) return fail(frame.error().message);
     const double ms = elapsedMs(start);
-    if (auto written = writeFrame(out, *frame); !written) return fail(written.error().message);
+    if (auto written = writeCapture(out, *frame); !written) return fail(written.error().message);
     std::printf("reference %s: %dx%d, %d spp, %u threads, %.1f ms\nwrote %s\n", scene->path.c_str(),
                 a.width, a.height, a.spp,
                 a.threads ? unsigned(a.threads) : std::thread::hardware_concurrency(), ms,

@@ -1,5 +1,7 @@
 // texmap render and texmap explain: a scene on the GPU, written to PNG/EXR; what it builds.
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
@@ -123,11 +125,26 @@ void printDisplacement(const Scene& scene) {
 
 }  // namespace
 
+Status writeCapture(const std::string& path, Frame frame) {
+    const std::filesystem::path p(path);
+    std::string ext = p.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".png")
+        for (glm::vec4& pixel : frame.rgba) pixel.a = 1.0f;
+    return writeFrame(path, frame);
+}
+
+void printSceneNotes(const Scene& scene) {
+    for (const std::string& note : scene.notes)
+        std::fprintf(stderr, "texmap: note: %s\n", note.c_str());
+}
+
 int commandExplain(const Args& a) {
     if (a.positional.size() != 1)
         return fail("explain takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    printSceneNotes(*scene);
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     const uint64_t mark = gpu->context->objects().mark();
@@ -164,6 +181,7 @@ int commandRender(const Args& a) {
         return fail("render takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    printSceneNotes(*scene);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".png" : a.out;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
@@ -189,7 +207,7 @@ int commandRender(const Args& a) {
     if (a.check && printRenderCheck(a, *frame) != 0) return kExitError;
     // A frame rendered with validation messages is not trusted: report them and write nothing.
     if (int status = checkValidation(*gpu->context); status != 0) return status;
-    if (auto written = writeFrame(out, *frame); !written) return fail(written.error().message);
+    if (auto written = writeCapture(out, *frame); !written) return fail(written.error().message);
     std::printf("scene %s: %dx%d, %d spp, built in %.1f ms\n", scene->path.c_str(), a.width,
                 a.height, a.spp, buildMs);
     if (!a.defects.empty()) {

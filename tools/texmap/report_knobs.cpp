@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_access.h"
 #include "core/json_reader.h"
 
 namespace texmap::report {
@@ -16,6 +17,8 @@ namespace texmap::report {
 using nlohmann::json;
 
 Result<SceneSource> readSceneSource(const std::string& path) {
+    if (auto why = unreadableFileReason(path))
+        return makeError(path + ": cannot open scene file: " + *why);
     std::ifstream in(path, std::ios::binary);
     if (!in) return makeError(path + ": cannot open scene file");
     std::stringstream text;

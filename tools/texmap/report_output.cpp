@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/file_access.h"
+
 namespace texmap::report {
 
 const std::vector<std::string> kColumns = {
@@ -102,6 +104,7 @@ Status writeCsv(const std::string& path, const Table& table) {
 }
 
 Result<Table> readCsv(const std::string& path) {
+    if (auto why = unreadableFileReason(path)) return makeError(path + ": cannot open: " + *why);
     std::ifstream in(path, std::ios::binary);
     if (!in) return makeError(path + ": cannot open");
     std::stringstream s;

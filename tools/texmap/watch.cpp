@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "commands.h"
 #include "core/frame.h"
 #include "gpu/capture.h"
 #include "hot_reload.h"
@@ -41,7 +42,7 @@ void renderAndWrite(Watched& w) {
     auto frame = captureFrame(w.renderer, options, &t);
     if (!frame) return note("render failed: " + frame.error().message);
     if (w.ctx.validationMessages() > 0) return note("validation messages: nothing written");
-    if (auto written = writeFrame(w.out, *frame); !written) return note(written.error().message);
+    if (auto written = writeCapture(w.out, *frame); !written) return note(written.error().message);
     char line[64];
     std::snprintf(line, sizeof line, " (render %d, gpu %.2f ms)", ++w.renders, t.gpuMs);
     note("wrote " + w.out + line);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../file_access.h"
 #include "../json_reader.h"
 #include "../object_bounds.h"
 #include "../scene.h"
@@ -101,8 +102,8 @@ Result<MaterialDesc> ImageMaterialKind::parse(const JsonReader& r) const {
     TEXMAP_TRY_ASSIGN(file, r.string("file"));
     std::filesystem::path path(file);
     if (path.is_relative()) path = std::filesystem::path(r.file()).parent_path() / path;
-    if (!std::filesystem::is_regular_file(path))
-        return r.errorAt("file", "file not found: " + path.string());
+    if (auto why = unreadableFileReason(path))
+        return r.errorAt("file", *why + ": " + path.string());
     m.options["file"] = path.string();
     TEXMAP_TRY_ASSIGN(m.options["colorspace"], r.choice("colorspace", {"srgb", "linear"}, "srgb"));
     glm::dvec3 scale(1.0);
