@@ -3,8 +3,9 @@
 #   release   the ctest suite in build/ (Release; validation layer on);
 #   sanitize  build-sanitize/ (Release flags plus ASan and UBSan, TEXMAP_SANITIZE): the tests listed
 #             below, with zero sanitizer reports allowed;
-#   fuzz      build-fuzz/ (clang, libFuzzer, TEXMAP_FUZZ): the scene loader fuzzed for
-#             TEXMAP_FUZZ_SECONDS (60), plus the replay of every committed fuzz input.
+#   fuzz      build-fuzz/ (clang, libFuzzer, TEXMAP_FUZZ): the scene loader, the glTF loader and
+#             the command line fuzzed for TEXMAP_FUZZ_SECONDS (60) each, plus the replay of every
+#             committed fuzz input.
 #   tools/test.sh                    all three stages
 #   tools/test.sh [ctest options...] the release stage only, with those options (e.g. -R Cli)
 # TEXMAP_TEST_STAGES="release sanitize fuzz" picks stages explicitly.
@@ -28,7 +29,7 @@ if [[ "$stages" == *" sanitize "* ]]; then
   sanitize_build="$TEXMAP_ROOT/build-sanitize"
   # Only what the list below runs (not the viewer's tests): the sanitizer build is the slowest.
   TEXMAP_BUILD_TARGETS="texmap texmap_cpu_tests texmap_gpu_tests texmap_scene_fuzz_replay
-    texmap_gltf_fuzz_replay" \
+    texmap_gltf_fuzz_replay texmap_cli_fuzz_replay" \
     texmap_configure_and_build "$sanitize_build" "Release, ASan + UBSan" -DCMAKE_BUILD_TYPE=Release \
     -DTEXMAP_SANITIZE=ON
   # Any report fails the process: UBSan halts (the build also says -fno-sanitize-recover), ASan
@@ -63,9 +64,9 @@ if [[ "$stages" == *" fuzz "* ]]; then
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DTEXMAP_FUZZ=ON
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-  # SceneFuzz.Run (label fuzz) fuzzes; the SceneFuzzReplay.* tests (label cpu) replay each
-  # committed input. A crash leaves its input in build-fuzz/fuzz/artifacts/: once fixed, commit
-  # it to tests/fuzz/crashes/scene/ so that it stays a test.
+  # SceneFuzz.Run, GltfFuzz.Run and CliFuzz.Run (label fuzz) fuzz; the *FuzzReplay.* tests (label
+  # cpu) replay each committed input. A crash leaves its input in build-fuzz/fuzz/<target>/artifacts/:
+  # once fixed, commit it to tests/fuzz/crashes/<target>/ so that it stays a test.
   ctest --test-dir "$fuzz_build" --output-on-failure -j"$jobs"
   stage_time fuzz "$start"
 fi

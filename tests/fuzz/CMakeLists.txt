@@ -7,21 +7,23 @@
 # ctest test <Name>FuzzReplay.*, label cpu, so that a reproducer stays a test.
 #   scene: the scene loader (parseScene), seeded with the example scenes;
 #   gltf:  the glTF loader (parseGltfModel, from memory, no file access), seeded with
-#          self-contained copies of the valid sample models.
+#          self-contained copies of the valid sample models;
+#   cli:   the command line's parser (tools/texmap/cli.cpp parseArgs) and its --set overrides,
+#          seeded with every texmap command of README.md (tools/cli_fuzz_seeds.py).
 set(TEXMAP_FUZZ_SECONDS 60 CACHE STRING "How long each <Name>Fuzz.Run fuzzes (libFuzzer -max_total_time)")
 
 # OpenImageIO's per-thread error string is never freed: tests/lsan.supp says why.
 set(fuzz_lsan_options "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
 
-# texmap_fuzz_target(NAME SOURCE WORKING_DIR INPUT_DIRS... [DICT file])
+# texmap_fuzz_target(NAME SOURCE WORKING_DIR INPUTS dirs... [DICT file] [SOURCES more.cpp...])
 function(texmap_fuzz_target name source working_dir)
-  cmake_parse_arguments(F "" "DICT" "INPUTS" ${ARGN})
+  cmake_parse_arguments(F "" "DICT" "INPUTS;SOURCES" ${ARGN})
   string(SUBSTRING ${name} 0 1 first)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${name} 1 -1 rest)
   set(test_name "${first}${rest}")
   if(TEXMAP_FUZZ)
-    add_executable(texmap_${name}_fuzz ${source})
+    add_executable(texmap_${name}_fuzz ${source} ${F_SOURCES})
     target_link_libraries(texmap_${name}_fuzz PRIVATE texmap_core texmap_warnings)
     target_link_options(texmap_${name}_fuzz PRIVATE -fsanitize=fuzzer)
     set(replay_command texmap_${name}_fuzz)
@@ -42,7 +44,7 @@ function(texmap_fuzz_target name source working_dir)
     set_tests_properties(${test_name}Fuzz.Run PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout}
                          ENVIRONMENT "${fuzz_lsan_options}")
   else()
-    add_executable(texmap_${name}_fuzz_replay ${source} replay_main.cpp)
+    add_executable(texmap_${name}_fuzz_replay ${source} ${F_SOURCES} replay_main.cpp)
     target_link_libraries(texmap_${name}_fuzz_replay PRIVATE texmap_core texmap_warnings)
     set(replay_command texmap_${name}_fuzz_replay)
   endif()
@@ -74,3 +76,19 @@ texmap_fuzz_target(scene scene_loader_fuzz.cpp ${PROJECT_SOURCE_DIR}/assets/scen
                           ${PROJECT_SOURCE_DIR}/assets/scenes)
 texmap_fuzz_target(gltf gltf_loader_fuzz.cpp ${CMAKE_CURRENT_SOURCE_DIR}
                    INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf)
+# The command line: the parser's files only (cli.cpp, view_options.cpp, the render path's names),
+# linked with texmap_core and no Vulkan loader, so parsing cannot touch a device. The working
+# directory has the example scenes that the --set overrides are applied to.
+texmap_fuzz_target(cli cli_args_fuzz.cpp ${PROJECT_SOURCE_DIR}/assets/scenes
+                   DICT ${CMAKE_CURRENT_SOURCE_DIR}/cli.dict
+                   INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/cli ${CMAKE_CURRENT_SOURCE_DIR}/crashes/cli
+                   SOURCES ${PROJECT_SOURCE_DIR}/tools/texmap/cli.cpp
+                           ${PROJECT_SOURCE_DIR}/tools/texmap/view_options.cpp
+                           ${PROJECT_SOURCE_DIR}/engine/gpu/render_path.cpp)
+# The committed seeds are the README's commands: a command added to the README needs its seed.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME CliFuzzSeeds.MatchTheReadme
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/cli_fuzz_seeds.py --check)
+  set_tests_properties(CliFuzzSeeds.MatchTheReadme PROPERTIES LABELS cpu)
+endif()

@@ -13,10 +13,13 @@ namespace {
 bool parseSize(const std::string& v, int& w, int& h) {
     const size_t x = v.find('x');
     if (x == std::string::npos) return false;
+    // Named strings: `end` points into them (into a temporary substr() it would dangle; the
+    // command-line fuzz target found that, tests/fuzz/crashes/cli/).
+    const std::string width = v.substr(0, x), height = v.substr(x + 1);
     char* end = nullptr;
-    const long a = std::strtol(v.substr(0, x).c_str(), &end, 10);
+    const long a = std::strtol(width.c_str(), &end, 10);
     if (*end) return false;
-    const long b = std::strtol(v.substr(x + 1).c_str(), &end, 10);
+    const long b = std::strtol(height.c_str(), &end, 10);
     if (*end || a <= 0 || b <= 0 || a > 16384 || b > 16384) return false;
     w = int(a);
     h = int(b);
