@@ -119,6 +119,29 @@ TEST_F(FileAccess, EveryInputFileSaysADirectoryIsADirectory) {
                   std::string::npos)
             << loaded.error().message;
     }
+    // A glTF image's file next to the model (the triangle's positions in a data: URI).
+    {
+        const std::string positions =
+            "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";  // (0,0,0) (1,0,0) (0,1,0)
+        const std::string textured = write("textured.gltf",
+                                           R"({"asset": {"version": "2.0"},
+                "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,)" +
+                                               positions + R"("}],
+                "bufferViews": [{"buffer": 0, "byteLength": 36}],
+                "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                               "min": [0, 0, 0], "max": [1, 1, 0]}],
+                "images": [{"uri": "folder.png"}], "textures": [{"source": 0}],
+                "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+                "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "material": 0}]}],
+                "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})");
+        auto loaded = loadGltfModel(textured);
+        ASSERT_FALSE(loaded);
+        EXPECT_NE(loaded.error().message.find("images[0] \"folder.png\": is a directory (next to "
+                                              "the model: " +
+                                              folder + ")"),
+                  std::string::npos)
+            << loaded.error().message;
+    }
     // An image read as a frame (texmap compare) or as a texture.
     {
         auto frame = readFrame(folder);
