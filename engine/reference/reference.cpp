@@ -839,17 +839,19 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     auto renderRow = [&](int y) {
         for (int x = 0; x < width; ++x) {
             glm::dvec3 sum(0.0);
+            int hits = 0;  // alpha: the fraction of the samples that see a surface (coverage)
             uint32_t region = kBackgroundRegion;
             for (size_t n = 0; n < samples.size(); ++n) {
                 const double px = x + samples[n].x, py = y + samples[n].y;
                 const Sample s = tracer.trace(px, py, width, height, k);
                 sum += s.color;
+                hits += s.hit ? 1 : 0;
                 if (n == 0)
                     region = s.region;
                 else if (s.region != region)
                     region = kMixedRegion;
             }
-            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), 1.0f);
+            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), float(hits) / float(k * k));
             frame.region[size_t(y) * width + x] = region;
         }
     };

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "atomic_file.h"
+#include "core/file_access.h"
 #include "report_error.h"
 
 namespace texmap::report {
@@ -96,6 +97,7 @@ Status writeCsv(const std::string& path, const Table& table) {
 }
 
 Result<Table> readCsv(const std::string& path) {
+    if (auto why = unreadableFileReason(path)) return makeError(path + ": cannot open: " + *why);
     std::ifstream in(path, std::ios::binary);
     if (!in) return makeError(path + ": cannot open");
     std::stringstream s;
