@@ -85,6 +85,24 @@ const std::vector<DefectInfo>& allDefects() {
          "final colour channels above 1 are 2% too bright (those at or below 1 are right)"},
         {"hdr-gain-5pct", "TEXMAP_DEFECT_HDR_GAIN_5PCT",
          "final colour channels above 1 are 5% too bright (those at or below 1 are right)"},
+        // Graded defects for the sensitivity sweep (docs/sensitivity.md, `texmap bench
+        // sensitivity`): the same defect at growing sizes. A texture coordinate shift in texels of
+        // the level-0 image (shaders/materials/image.glsl and gltf.glsl), and a LOD bias added to
+        // the samplers' (host side, gpuSamplerSpec).
+        {"uv-shift-0.125-texel", "TEXMAP_DEFECT_UV_SHIFT_TEXELS",
+         "image and glTF textures are looked up 1/8 texel off in u and in v", "0.125"},
+        {"uv-shift-0.25-texel", "TEXMAP_DEFECT_UV_SHIFT_TEXELS",
+         "image and glTF textures are looked up 1/4 texel off in u and in v", "0.25"},
+        {"uv-shift-0.5-texel", "TEXMAP_DEFECT_UV_SHIFT_TEXELS",
+         "image and glTF textures are looked up 1/2 texel off in u and in v", "0.5"},
+        {"uv-shift-1-texel", "TEXMAP_DEFECT_UV_SHIFT_TEXELS",
+         "image and glTF textures are looked up 1 texel off in u and in v", "1.0"},
+        {"uv-shift-2-texel", "TEXMAP_DEFECT_UV_SHIFT_TEXELS",
+         "image and glTF textures are looked up 2 texels off in u and in v", "2.0"},
+        {"lod-bias-0.125", "", "texture samplers add 1/8 to the LOD bias"},
+        {"lod-bias-0.25", "", "texture samplers add 1/4 to the LOD bias"},
+        {"lod-bias-0.5", "", "texture samplers add 1/2 to the LOD bias"},
+        {"lod-bias-1", "", "texture samplers add 1 to the LOD bias (as lod-bias-plus-one)"},
         {"triangle-epsilon", "TEXMAP_DEFECT_TRIANGLE_EPSILON",
          "the compute path's ray/triangle test rejects hits within 2^-20 of an edge, as an "
          "epsilon test does (rays along shared edges fall through)"},

@@ -14,6 +14,9 @@ struct DefectInfo {
     const char* name;    // as given to RendererOptions::defects and `texmap render --defect`
     const char* define;  // the shader define it sets (TEXMAP_DEFECT_...), or "" for host defects
     const char* what;    // what goes wrong
+    // The define's value: "1", or a graded defect's size (the sensitivity sweep,
+    // docs/sensitivity.md), e.g. the texels of a uv shift.
+    const char* value = "1";
 };
 
 const std::vector<DefectInfo>& allDefects();

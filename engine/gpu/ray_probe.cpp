@@ -59,7 +59,7 @@ Result<std::unique_ptr<RayProbe>> RayProbe::create(Context& ctx, ShaderCompiler&
     ShaderSource source{"ray_probe.comp.glsl", ShaderStage::Compute, {}, {}};
     for (const std::string& name : defects)
         if (const DefectInfo* d = findDefect(name); d && *d->define)
-            source.defines[d->define] = "1";
+            source.defines[d->define] = d->value;
     TEXMAP_TRY_ASSIGN(CompiledShader shader, compiler.compile(source));
     TEXMAP_TRY_ASSIGN(
         impl->pipeline,

@@ -11,7 +11,13 @@ ShadingSample materialShade(MaterialParams m, SurfacePoint s) {
     vec3 albedo = m.colorA.rgb;
 #ifdef TEXMAP_GLTF_BASE_COLOR_TEXTURE
     // textureGrad with the UV derivatives the surface point carries (as the image material).
-    albedo *= textureGrad(baseColorTexture, s.uv, s.dUVdx, s.dUVdy).rgb;
+    vec2 uv = s.uv;
+#ifdef TEXMAP_DEFECT_UV_SHIFT_TEXELS
+    // Graded sabotage (core/defects.h): the lookup TEXMAP_DEFECT_UV_SHIFT_TEXELS level-0 texels
+    // off in u and in v.
+    uv += float(TEXMAP_DEFECT_UV_SHIFT_TEXELS) / vec2(textureSize(baseColorTexture, 0));
+#endif
+    albedo *= textureGrad(baseColorTexture, uv, s.dUVdx, s.dUVdy).rgb;
 #endif
     return shadingSample(albedo, s);
 }

@@ -50,6 +50,11 @@ MappedUv imageCoordinate(MaterialParams m, SurfacePoint s) {
 vec3 imageAlbedo(MaterialParams m, SurfacePoint s) {
     MappedUv t = imageCoordinate(m, s);
     vec2 uv = t.uv, dx = t.dx, dy = t.dy;
+#ifdef TEXMAP_DEFECT_UV_SHIFT_TEXELS
+    // Graded sabotage (core/defects.h): the lookup TEXMAP_DEFECT_UV_SHIFT_TEXELS level-0 texels
+    // off in u and in v.
+    uv += float(TEXMAP_DEFECT_UV_SHIFT_TEXELS) / vec2(textureSize(materialImage, 0));
+#endif
     if ((MATERIAL_VARIANT & kImageLecture) == 0u) return textureGrad(materialImage, uv, dx, dy).rgb;
     vec2 size = vec2(textureSize(materialImage, 0));
     float lambda = log2(max(length(dx * size), length(dy * size))) + m.scalars.z;

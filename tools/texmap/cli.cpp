@@ -27,6 +27,7 @@ const char* const kUsage = R"(usage:
   texmap bench envmap [--device D]   (the environment cube's build by face size, GPU time)
   texmap bench meshes [--size WxH] [--frames N]   (glTF load, indexed vs soup, globe mipmaps)
   texmap bench paths [SCENE...] [--size WxH] [--frames N] [--out FILE.csv]   (raster vs compute)
+  texmap bench sensitivity [SCENE...] [--size WxH]   (smallest defect caught; its --help)
   texmap bench frames [--frames N] [--size WxH] [--target rgba8|rgba32f] [--no-glmark2]
                 [--glmark2-seconds S] [--row TEXT]   (assets/scenes/bench/ beside glmark2)
 common options:

@@ -11,6 +11,7 @@
 #include "bench_noise.h"
 #include "bench_paths.h"
 #include "bench_report.h"
+#include "bench_sensitivity.h"
 #include "bench_shading.h"
 #include "commands.h"
 #include "view.h"
@@ -32,7 +33,7 @@ int runBench(const Args& args) {
          args.positional[0] != "shading"))
         return fail(
             "bench takes one benchmark name: noise, filtering, shading, meshes or frames (or "
-            "report, merge)\n" +
+            "report, merge, sensitivity)\n" +
                 std::string(kUsage),
             kExitUsage);
     Args a = args;
@@ -61,6 +62,8 @@ int run(int argc, char** argv) {
         return commandBenchReport(argc, argv);
     if (command == "bench" && argc > 2 && isFramesCommand(argv[2]))
         return commandBenchFrames(argc, argv);
+    if (command == "bench" && argc > 2 && isSensitivityCommand(argv[2]))
+        return commandBenchSensitivity(argc, argv);
     auto args = parseArgs(argc, argv);
     if (!args) return fail(args.error().message + "\n" + kUsage, kExitUsage);
     if (command == "render") return commandRender(*args);

@@ -1,5 +1,7 @@
 #include "material_textures.h"
 
+#include <utility>
+
 #include "../resources.h"
 #include "../samplers.h"
 #include "feature_keys.h"
@@ -97,6 +99,12 @@ SamplerSpec gpuSamplerSpec(SamplerSpec spec, const DefectSet& defects) {
     if (hasDefect(defects, "nearest-for-trilinear") && spec.filter == TextureFilter::Trilinear)
         spec.filter = TextureFilter::Nearest;
     if (hasDefect(defects, "lod-bias-plus-one")) spec.lodBias += 1.0;
+    // The graded LOD biases of the sensitivity sweep (docs/sensitivity.md).
+    for (const auto& [name, bias] : {std::pair<const char*, double>{"lod-bias-0.125", 0.125},
+                                     {"lod-bias-0.25", 0.25},
+                                     {"lod-bias-0.5", 0.5},
+                                     {"lod-bias-1", 1.0}})
+        if (hasDefect(defects, name)) spec.lodBias += bias;
     return spec;
 }
 

@@ -11,7 +11,7 @@ Result<std::vector<uint32_t>> FeatureContext::compile(ShaderSource source,
                                                       const std::string& label) {
     for (const std::string& name : options.defects)
         if (const DefectInfo* d = findDefect(name); d && *d->define)
-            source.defines[d->define] = "1";
+            source.defines[d->define] = d->value;
     const PrecompiledShader* ready = nullptr;
     if (precompiled)
         for (const PrecompiledShader& p : *precompiled)
