@@ -7,6 +7,7 @@
 #include "common/bindings.glsl"
 #include "common/drawn_material.glsl"
 #include "common/final_color.glsl"
+#include "common/normal_tilt.glsl"
 #include "common/lighting.glsl"
 #include "common/surface_point.glsl"
 
@@ -64,6 +65,7 @@ void main() {
         shading.normal = bumpedNormal(m, s, shading.normal, inViewTangent, bump,
                                       mat3(object.normalColumns[0].xyz, object.normalColumns[1].xyz,
                                            object.normalColumns[2].xyz));
+    shading.normal = tiltedNormal(shading.normal);  // a sabotage only (common/normal_tilt.glsl)
     vec3 color;
     if ((SHADING_VARIANT & kShadingGouraud) != 0u) {
         color = shading.albedo * inDiffuse + inSpecular;

@@ -10,6 +10,7 @@
 // from its record. Push constants: indices.y = the queue, indices.z = the band's first row.
 #include "common/bindings.glsl"
 #include "common/lighting.glsl"
+#include "common/normal_tilt.glsl"
 #include "common/ray_surface.glsl"
 #include "common/wavefront.glsl"
 
@@ -73,6 +74,7 @@ void main() {
                                       mat3(inst.normalColumns[0].xyz, inst.normalColumns[1].xyz,
                                            inst.normalColumns[2].xyz));
     }
+    shading.normal = tiltedNormal(shading.normal);  // a sabotage only (common/normal_tilt.glsl)
     bool blinnPhong = (SHADING_VARIANT & kShadingBlinnPhong) != 0u;
     LightingTerms t = (SHADING_VARIANT & kShadingGouraud) != 0u
                           ? gouraudTerms(r, m.surfaceSpecular, blinnPhong)

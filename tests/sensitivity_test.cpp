@@ -1,8 +1,9 @@
 // Sensitivity (docs/sensitivity.md): each bound rule catches the graded defect of the size stated
-// beside it (core/defects.h, GPU side only), with failing pixels inside the pixels the rule widens,
-// or, for the gain, the point-value layer. The sizes are the smallest that `texmap bench
-// sensitivity` found caught at 160x90 (the table in docs/sensitivity.md); each minimum is about
-// half of the count measured there.
+// beside it (core/defects.h, GPU side only), with failing pixels inside the pixels the rule widens
+// (the texture rule for the shift and the LOD bias; any pixel for the normal tilt, which no rule
+// widens for), or the point-value layer (the gain; the tilt on filtering.json). The sizes are the
+// smallest that `texmap bench sensitivity` found caught at 160x90 (the table in
+// docs/sensitivity.md); each minimum is about half of the count measured there.
 #include <gtest/gtest.h>
 
 #include "gpu_fixture.h"
@@ -17,7 +18,8 @@ constexpr int kTextureRule = 2;  // BoundRule index of kRuleTexture (frame.h)
 struct SensitivityCase {
     const char* defect;
     const char* file;
-    int minInRule;  // failing pixels inside the texture rule's pixels, at least (0: not asserted)
+    int rule;           // the BoundRule index the pixels must fail in, or -1: any pixel
+    int minInRule;      // failing pixels inside that rule's pixels, at least (0: not asserted)
     bool pointCaught;   // the point-value layer fails (mean or RMSE)
     const char* label;  // names the test
 };
@@ -42,37 +44,54 @@ TEST_P(Sensitivity, TheStatedSizeIsCaught) {
     auto result = test::compareGpuFrame(ctx(), compiler(), *scene, *ref, 1, options);
     ASSERT_TRUE(result) << result.error().message;
     const CompareStats& s = result->stats;
-    std::printf("%s on %s: %zu failing, %zu inside the texture rule; %s\n", c.defect, c.file,
-                s.failing, s.ruleFailing[kTextureRule], formatPointValues(s.point).c_str());
-    if (c.minInRule > 0) EXPECT_GE(s.ruleFailing[kTextureRule], size_t(c.minInRule));
-    if (c.pointCaught) EXPECT_FALSE(s.point.withinBounds()) << formatPointValues(s.point);
+    const size_t inRule = c.rule < 0 ? s.failing : s.ruleFailing[c.rule];
+    std::printf("%s on %s: %zu failing, %zu inside the rule; %s\n", c.defect, c.file, s.failing,
+                inRule, formatPointValues(s.point).c_str());
+    if (c.minInRule > 0) {
+        EXPECT_GE(inRule, size_t(c.minInRule));
+    }
+    if (c.pointCaught) {
+        EXPECT_FALSE(s.point.withinBounds()) << formatPointValues(s.point);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     GradedDefects, Sensitivity,
     ::testing::Values(
         // Texture rule, uv shift (measured in-rule failing pixels at 160x90 in the comments).
-        SensitivityCase{"uv-shift-0.125-texel", "boxtextured.json", 5, false,
+        SensitivityCase{"uv-shift-0.125-texel", "boxtextured.json", kTextureRule, 5, false,
                         "UvShiftEighthTexelBoxTextured"},  // 11
-        SensitivityCase{"uv-shift-0.25-texel", "filtering.json", 24, false,
+        SensitivityCase{"uv-shift-0.25-texel", "filtering.json", kTextureRule, 24, false,
                         "UvShiftQuarterTexelFiltering"},  // 48
-        SensitivityCase{"uv-shift-1-texel", "filtering.json", 500, false,
+        SensitivityCase{"uv-shift-1-texel", "filtering.json", kTextureRule, 500, false,
                         "UvShiftOneTexelFiltering"},  // 1005
-        SensitivityCase{"uv-shift-1-texel", "globe.json", 30, false, "UvShiftOneTexelGlobe"},  // 63
+        SensitivityCase{"uv-shift-1-texel", "globe.json", kTextureRule, 30, false,
+                        "UvShiftOneTexelGlobe"},  // 63
         // Texture rule, LOD bias: the spec's scale factor allows up to sqrt(2) times the sum of
         // the derivatives, half a level and more above the exact LOD, so the rule sees a bias of
         // half a level at the earliest (docs/sensitivity.md).
-        SensitivityCase{"lod-bias-0.5", "globe.json", 1, false, "LodBiasHalfGlobe"},  // 2
-        SensitivityCase{"lod-bias-1", "filtering.json", 88, true,
+        SensitivityCase{"lod-bias-0.5", "globe.json", kTextureRule, 1, false,
+                        "LodBiasHalfGlobe"},  // 2
+        SensitivityCase{"lod-bias-1", "filtering.json", kTextureRule, 88, true,
                         "LodBiasOneFiltering"},  // 176, PV
-        SensitivityCase{"lod-bias-1", "boxtextured.json", 130, true,
+        SensitivityCase{"lod-bias-1", "boxtextured.json", kTextureRule, 130, true,
                         "LodBiasOneBoxTextured"},  // 269, PV
+        // Lighting, normal tilt: no bound rule widens for it, so any failing pixel counts.
+        SensitivityCase{"normal-tilt-0.5deg", "phong.json", -1, 85, false,
+                        "NormalTiltHalfDegreePhong"},  // 171
+        SensitivityCase{"normal-tilt-1deg", "globe.json", -1, 28, false,
+                        "NormalTiltOneDegreeGlobe"},  // 57
+        SensitivityCase{"normal-tilt-1deg", "boxtextured.json", -1, 7, false,
+                        "NormalTiltOneDegreeBoxTextured"},  // 14
+        SensitivityCase{"normal-tilt-1deg", "filtering.json", -1, 0, true,
+                        "NormalTiltOneDegreeFiltering"},  // 0 failing, PV
         // Point-value layer, gain (no pixel fails at these sizes).
-        SensitivityCase{"color-gain-0.5pct", "filtering.json", 0, true, "GainHalfPercentFiltering"},
-        SensitivityCase{"color-gain-1pct", "phong.json", 0, true, "GainOnePercentPhong"},
-        SensitivityCase{"color-gain-4pct", "boxtextured.json", 0, true,
+        SensitivityCase{"color-gain-0.5pct", "filtering.json", -1, 0, true,
+                        "GainHalfPercentFiltering"},
+        SensitivityCase{"color-gain-1pct", "phong.json", -1, 0, true, "GainOnePercentPhong"},
+        SensitivityCase{"color-gain-4pct", "boxtextured.json", -1, 0, true,
                         "GainFourPercentBoxTextured"}),
-    [](const ::testing::TestParamInfo<SensitivityCase>& info) { return info.param.label; });
+    [](const auto& param) { return std::string(param.param.label); });
 
 }  // namespace
 }  // namespace texmap

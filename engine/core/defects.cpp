@@ -103,6 +103,16 @@ const std::vector<DefectInfo>& allDefects() {
         {"lod-bias-0.25", "", "texture samplers add 1/4 to the LOD bias"},
         {"lod-bias-0.5", "", "texture samplers add 1/2 to the LOD bias"},
         {"lod-bias-1", "", "texture samplers add 1 to the LOD bias (as lod-bias-plus-one)"},
+        // The shading normal after the bump turned by a few degrees (common/normal_tilt.glsl,
+        // surface.frag and wavefront_shade.comp): lighting and reflection.
+        {"normal-tilt-0.5deg", "TEXMAP_DEFECT_NORMAL_TILT_DEGREES",
+         "the shading normal is tilted by 0.5 degrees", "0.5"},
+        {"normal-tilt-1deg", "TEXMAP_DEFECT_NORMAL_TILT_DEGREES",
+         "the shading normal is tilted by 1 degree", "1.0"},
+        {"normal-tilt-2deg", "TEXMAP_DEFECT_NORMAL_TILT_DEGREES",
+         "the shading normal is tilted by 2 degrees", "2.0"},
+        {"normal-tilt-4deg", "TEXMAP_DEFECT_NORMAL_TILT_DEGREES",
+         "the shading normal is tilted by 4 degrees", "4.0"},
         {"triangle-epsilon", "TEXMAP_DEFECT_TRIANGLE_EPSILON",
          "the compute path's ray/triangle test rejects hits within 2^-20 of an edge, as an "
          "epsilon test does (rays along shared edges fall through)"},
