@@ -6,6 +6,7 @@
 // docs/sensitivity.md); each minimum is about half of the count measured there.
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
 #include "gpu_fixture.h"
 #include "scene_comparison.h"
 
@@ -92,6 +93,24 @@ INSTANTIATE_TEST_SUITE_P(
         SensitivityCase{"color-gain-4pct", "boxtextured.json", -1, 0, true,
                         "GainFourPercentBoxTextured"}),
     [](const auto& param) { return std::string(param.param.label); });
+
+// The command end to end: its usage, a bad option, and one small scene's tables (a row per
+// family; phong.json samples no 2D texture, so the shift and LOD bias rows say n/a).
+TEST(SensitivityCommand, PrintsItsUsageAndTheTables) {
+    const test::CommandResult help = test::runTexmap("bench sensitivity --help");
+    EXPECT_EQ(help.exitCode, 0) << help.output;
+    EXPECT_NE(help.output.find("usage: texmap bench sensitivity"), std::string::npos);
+    EXPECT_EQ(test::runTexmap("bench sensitivity --size 10").exitCode, 2);
+    const test::CommandResult run = test::runTexmap("bench sensitivity phong.json --size 64x36");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    for (const char* family : {"uv shift", "LOD bias", "normal tilt", "colour gain"})
+        EXPECT_NE(run.output.find(family), std::string::npos) << family << "\n" << run.output;
+    EXPECT_NE(run.output.find("| phong.json | n/a (no 2D texture) |"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("| phong.json | 0 / 0,"), std::string::npos)
+        << "the clean frame passes\n"
+        << run.output;
+}
 
 }  // namespace
 }  // namespace texmap
