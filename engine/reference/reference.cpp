@@ -488,19 +488,23 @@ namespace {
 // per-channel extremes over each sample and the 8 points at +-delta around it (delta in the
 // sample grid's own pixels, so the bound follows the GPU's k-times larger render), averaged over
 // the k*k samples as the pixel value is; elsewhere the pixel value itself.
-void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int threads) {
-    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+// `frame` holds image rows [firstRow, firstRow + frame.height) of an image `imageHeight` rows high,
+// with lower/upper set to rgba; the bounds are made for its rows [begin, end), whose neighbouring
+// rows it holds too (where the image has them).
+void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int firstRow,
+               int imageHeight, int begin, int end, int threads) {
+    const int width = frame.width, k = options.samplesPerAxis;
     const double delta = options.positionTolerance / k;
-    frame.lower = frame.rgba;
-    frame.upper = frame.rgba;
-    frame.boundRules.assign(frame.rgba.size(), 0);
-    auto boundRow = [&](int y) {
+    auto boundRow = [&](int row) {
+        const int y = begin + row;  // the frame's row; the image's is firstRow + y
+        const int imageY = firstRow + y;
         for (int x = 0; x < width; ++x) {
             const uint32_t id = frame.region[size_t(y) * width + x];
             bool discontinuity = false;
-            for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
+            for (int ny = std::max(0, imageY - 1); ny <= std::min(imageHeight - 1, imageY + 1);
+                 ++ny)
                 for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx) {
-                    const uint32_t n = frame.region[size_t(ny) * width + nx];
+                    const uint32_t n = frame.region[size_t(ny - firstRow) * width + nx];
                     discontinuity = discontinuity || n != id || n == kMixedRegion;
                 }
             if (!discontinuity) continue;
@@ -511,8 +515,8 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
                     for (int dy = -1; dy <= 1; ++dy)
                         for (int dx = -1; dx <= 1; ++dx) {
                             const double px = x + (i + 0.5) / k + dx * delta;
-                            const double py = y + (j + 0.5) / k + dy * delta;
-                            const glm::dvec3 c = tracer.trace(px, py, width, height, k).color;
+                            const double py = imageY + (j + 0.5) / k + dy * delta;
+                            const glm::dvec3 c = tracer.trace(px, py, width, imageHeight, k).color;
                             low = glm::min(low, c);
                             high = glm::max(high, c);
                         }
@@ -525,7 +529,7 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
             if (frame.lower[p] != frame.upper[p]) frame.boundRules[p] |= kRulePosition;
         }
     };
-    parallelFor(height, threads, boundRow);
+    parallelFor(end - begin, threads, boundRow);
 }
 
 // What the GPU may legitimately show at a sample beyond its exact value: the colour range over
@@ -736,15 +740,14 @@ class SampleBounds {
     SamplerState environmentSampler_;
 };
 
-// Widens lower/upper by SampleBounds, averaged over the k*k samples like the pixel value, in one
-// pass (each sample traced once for all the rules).
-void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& options, Frame& frame,
-                     int threads) {
-    SampleBounds bounds(tracer, scene, options);
-    bounds.addSurroundings(scene, options);
-    if (!bounds.needed()) return;
-    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
-    auto boundRow = [&](int y) {
+// Widens lower/upper of the frame's rows [begin, end) by SampleBounds, averaged over the k*k
+// samples like the pixel value, in one pass (each sample traced once for all the rules); `frame`
+// as for addBounds.
+void addSampleBounds(const SampleBounds& bounds, const Options& options, Frame& frame, int firstRow,
+                     int imageHeight, int begin, int end, int threads) {
+    const int width = frame.width, k = options.samplesPerAxis;
+    auto boundRow = [&](int row) {
+        const int y = begin + row;
         for (int x = 0; x < width; ++x) {
             glm::dvec3 lowSum(0.0), highSum(0.0);
             bool widened = false;
@@ -752,8 +755,8 @@ void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& op
             for (int j = 0; j < k; ++j)
                 for (int i = 0; i < k; ++i) {
                     glm::dvec3 low, high;
-                    rules |= bounds.widen(x + (i + 0.5) / k, y + (j + 0.5) / k, width, height, low,
-                                          high);
+                    rules |= bounds.widen(x + (i + 0.5) / k, firstRow + y + (j + 0.5) / k, width,
+                                          imageHeight, low, high);
                     widened = widened || low != high;
                     lowSum += low;
                     highSum += high;
@@ -767,37 +770,23 @@ void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& op
             }
         }
     };
-    parallelFor(height, threads, boundRow);
+    parallelFor(end - begin, threads, boundRow);
 }
 
-}  // namespace
-
-Result<Frame> render(const Scene& scene, const Options& options) {
-    if (options.width <= 0 || options.height <= 0)
-        return makeError("reference: image size must be positive, got " +
-                         std::to_string(options.width) + "x" + std::to_string(options.height));
-    if (options.samplesPerAxis < 1 || options.samplesPerAxis > 64)
-        return makeError("reference: samplesPerAxis must be in [1, 64]");
-    if (options.threads < 0) return makeError("reference: threads must be >= 0");
-    int threads = options.threads > 0 ? options.threads
-                                      : int(std::max(1u, std::thread::hardware_concurrency()));
-    TEXMAP_TRY_ASSIGN(const Tracer tracer,
-                      Tracer::create(scene, options.environment, threads, options.exactShapes));
-
-    const int width = options.width, height = options.height, k = options.samplesPerAxis;
-    Frame frame(width, height);
-    frame.region.assign(size_t(width) * height, kBackgroundRegion);
-
-    // Each pixel depends only on its own samples, summed in a fixed order, so the split of rows
-    // across threads cannot change any bit of the result.
+// The frame's colour and region ids for image rows [firstRow, firstRow + frame.height). Each
+// pixel depends only on its own samples, summed in a fixed order, so the split of rows across
+// threads (or into bands) cannot change any bit of the result.
+void renderRows(const Tracer& tracer, const Options& options, Frame& frame, int firstRow,
+                int imageHeight, int threads) {
+    const int width = frame.width, k = options.samplesPerAxis;
     auto renderRow = [&](int y) {
         for (int x = 0; x < width; ++x) {
             glm::dvec3 sum(0.0);
             uint32_t region = kBackgroundRegion;
             for (int j = 0; j < k; ++j) {
                 for (int i = 0; i < k; ++i) {
-                    const double px = x + (i + 0.5) / k, py = y + (j + 0.5) / k;
-                    const Sample s = tracer.trace(px, py, width, height, k);
+                    const double px = x + (i + 0.5) / k, py = firstRow + y + (j + 0.5) / k;
+                    const Sample s = tracer.trace(px, py, width, imageHeight, k);
                     sum += s.color;
                     if (i == 0 && j == 0)
                         region = s.region;
@@ -809,18 +798,83 @@ Result<Frame> render(const Scene& scene, const Options& options) {
             frame.region[size_t(y) * width + x] = region;
         }
     };
+    parallelFor(frame.height, threads, renderRow);
+}
 
-    threads = std::min(threads, height);
-    parallelFor(height, threads, renderRow);
-    if (options.positionTolerance > 0.0) addBounds(tracer, options, frame, threads);
+// Drops `above` rows from the top and `below` from the bottom of every per-pixel vector, in
+// place (no second copy of the band).
+void dropRows(Frame& frame, int above, int below) {
+    const size_t begin = size_t(above) * frame.width;
+    const size_t end = size_t(frame.height - below) * frame.width;
+    auto crop = [&](auto& v) {
+        if (v.empty()) return;
+        v.erase(v.begin() + end, v.end());
+        v.erase(v.begin(), v.begin() + begin);
+    };
+    crop(frame.rgba);
+    crop(frame.region);
+    crop(frame.lower);
+    crop(frame.upper);
+    crop(frame.boundRules);
+    frame.height -= above + below;
+}
+
+}  // namespace
+
+Status renderBands(const Scene& scene, const Options& options, int bandRows, const BandSink& sink) {
+    if (options.width <= 0 || options.height <= 0)
+        return makeError("reference: image size must be positive, got " +
+                         std::to_string(options.width) + "x" + std::to_string(options.height));
+    if (options.samplesPerAxis < 1 || options.samplesPerAxis > 64)
+        return makeError("reference: samplesPerAxis must be in [1, 64]");
+    if (options.threads < 0) return makeError("reference: threads must be >= 0");
+    if (bandRows < 1) return makeError("reference: bands must have at least one row");
+    int threads = options.threads > 0 ? options.threads
+                                      : int(std::max(1u, std::thread::hardware_concurrency()));
+    TEXMAP_TRY_ASSIGN(const Tracer tracer,
+                      Tracer::create(scene, options.environment, threads, options.exactShapes));
+    // Made once for all the bands (its cubes are the costly part).
+    std::optional<SampleBounds> sampleBounds;
     if (options.footprintBounds) {
-        if (!frame.hasBounds()) {
-            frame.lower = frame.rgba;
-            frame.upper = frame.rgba;
-            frame.boundRules.assign(frame.rgba.size(), 0);
-        }
-        addSampleBounds(tracer, scene, options, frame, threads);
+        sampleBounds.emplace(tracer, scene, options);
+        sampleBounds->addSurroundings(scene, options);
     }
+    const bool positionBounds = options.positionTolerance > 0.0;
+    const bool bounds = positionBounds || options.footprintBounds;
+
+    const int width = options.width, height = options.height;
+    for (int first = 0; first < height; first += bandRows) {
+        const int last = std::min(height, first + bandRows);
+        // The position bounds read the region ids of the rows above and below.
+        const int above = positionBounds && first > 0 ? 1 : 0;
+        const int below = positionBounds && last < height ? 1 : 0;
+        Frame band(width, last - first + above + below);
+        band.region.assign(band.rgba.size(), kBackgroundRegion);
+        const int bandThreads = std::min(threads, band.height);
+        renderRows(tracer, options, band, first - above, height, bandThreads);
+        if (bounds) {
+            band.lower = band.rgba;
+            band.upper = band.rgba;
+            band.boundRules.assign(band.rgba.size(), 0);
+        }
+        const int begin = above, end = band.height - below;
+        if (positionBounds)
+            addBounds(tracer, options, band, first - above, height, begin, end, bandThreads);
+        if (sampleBounds && sampleBounds->needed())
+            addSampleBounds(*sampleBounds, options, band, first - above, height, begin, end,
+                            bandThreads);
+        dropRows(band, above, below);
+        TEXMAP_TRY(sink(first, band));
+    }
+    return Ok{};
+}
+
+Result<Frame> render(const Scene& scene, const Options& options) {
+    Frame frame;
+    TEXMAP_TRY(renderBands(scene, options, std::max(options.height, 1), [&](int, Frame& band) {
+        frame = std::move(band);
+        return Status(Ok{});
+    }));
     return frame;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
@@ -74,6 +75,14 @@ Options computePathOptions(Options options);
 // Renders the scene: linear RGBA (alpha 1) and a region id per pixel. The result is the same,
 // bit for bit, for any thread count.
 Result<Frame> render(const Scene& scene, const Options& options);
+
+// The same frame in bands of `bandRows` rows (the last may be shorter), top band first, each
+// handed to `sink` with the image row of its first row, so that a large frame can be written as
+// it is made instead of held whole (docs/memory.md). The bands are render()'s rows bit for bit:
+// a pixel depends only on its own samples and, for the bounds, its neighbours' region ids, which
+// are traced again for the row above and below each band. A sink's error stops the render.
+using BandSink = std::function<Status(int firstRow, Frame& band)>;
+Status renderBands(const Scene& scene, const Options& options, int bandRows, const BandSink& sink);
 
 // What one camera ray sees, in double precision (before the frame's float storage).
 struct Sample {
