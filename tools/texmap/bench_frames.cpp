@@ -20,6 +20,7 @@
 #include "gpu/render_target.h"
 #include "gpu/renderer.h"
 #include "gpu/resources.h"
+#include "memory_check.h"
 
 namespace texmap::cli {
 
@@ -348,6 +349,10 @@ int commandBenchFrames(int argc, char** argv) {
     if (a.framesGiven) s.frames = a.frames;
     s.warmUp = s.frames > 1 ? kWarmUpFrames : 0;  // --frames 1: the short version (ctest)
     if (a.validate == -1) a.validate = 0;         // the layer's overhead is not part of the figure
+    Args sized = a;  // the rows' frames against the memory limit (memory_check.h)
+    sized.width = s.width;
+    sized.height = s.height;
+    if (int refused = refuseBenchOverLimit(sized, "frames")) return refused;
     setenv("LP_NUM_THREADS", kDefaultLpThreads, 0);  // unless the caller fixed it
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "memory_check.h"
 #include "report_error.h"
 #include "report_measure.h"
 #include "report_output.h"
@@ -445,6 +446,7 @@ int runReport(int argc, char** argv) {
     counts.pointsResumed = int(table.rows.size());
     const std::vector<PlannedPoint> left = notYetMeasured(mine, table);
     const auto requests = neededReferences(left);
+    if (int refused = refuseReportOverLimit(o.common, left, requests)) return refused;
     std::printf(
         "bench report: %zu scenes, %zu of %zu points (shard %d/%d), %zu references, "
         "%dx%d, %d timed frames per point\n",

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/memory_estimate.h"
+
 namespace texmap::cli {
 
 const Clock::time_point gStart = Clock::now();
@@ -36,6 +38,8 @@ common options:
   --set KEY=VALUE       override a scene value, e.g. --set objects.0.material.blend=hard
   --shaders DIR         GLSL source directory (default: TEXMAP_SHADER_DIR or the source tree)
   --cache DIR           SPIR-V cache directory (default: TEXMAP_CACHE_DIR or ~/.cache/texmap/spirv)
+  --memory-limit SIZE   refuse a request whose estimated peak memory is above SIZE (4G, 512M;
+                        default: the machine's available memory; docs/memory.md)
   --path raster|compute rasterize (default) or cast rays in compute shaders (render, explain,
                         view, bench shading, reference: the compute path's exact shapes and
                         footprint rule; bench paths measures both)
@@ -131,6 +135,11 @@ Result<Args> parseArgs(int argc, char** argv) {
             a.soup = true;
         } else if (arg == "--wireframe") {
             a.wireframe = true;
+        } else if (arg == "--memory-limit") {
+            TEXMAP_TRY_ASSIGN(std::string v, value("--memory-limit"));
+            auto bytes = memory::parseByteSize(v);
+            if (!bytes) return makeError("--memory-limit " + bytes.error().message);
+            a.memoryLimit = *bytes;
         } else if (arg == "--path") {
             TEXMAP_TRY_ASSIGN(std::string v, value("--path"));
             TEXMAP_TRY_ASSIGN(a.path, parseRenderPath(v));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,7 @@ struct Args {
     std::string keys;                       // --keys KEYS (upper case)
     int reloadEvery = 0;                    // --reload-every K
     std::string snapshots;                  // --snapshots DIR
+    uint64_t memoryLimit = 0;  // --memory-limit SIZE; 0: the available memory (memory_check.h)
 };
 
 Result<Args> parseArgs(int argc, char** argv);

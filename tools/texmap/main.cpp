@@ -13,6 +13,7 @@
 #include "bench_report.h"
 #include "bench_shading.h"
 #include "commands.h"
+#include "memory_check.h"
 #include "view.h"
 
 namespace {
@@ -21,6 +22,10 @@ using namespace texmap;
 using namespace texmap::cli;
 
 int runBench(const Args& args) {
+    // Each benchmark's request against the memory limit (memory_check.h).
+    const std::string name = args.positional.empty() ? "" : args.positional[0];
+    if (name == "meshes" || name == "envmap" || name == "paths")
+        if (int refused = refuseBenchOverLimit(args, name)) return refused;
     if (args.positional.size() == 1 && args.positional[0] == "meshes")
         return commandBenchMeshes(args);
     if (args.positional.size() == 1 && args.positional[0] == "envmap")
@@ -39,6 +44,7 @@ int runBench(const Args& args) {
     if (a.validate == -1) a.validate = 0;  // the layer's overhead is not part of the figure
     const bool frames = a.positional[0] == "shading";  // whole frames, at the usual 1280x720
     if (!frames && a.width == 1280 && a.height == 720) a.width = a.height = 2048;
+    if (int refused = refuseBenchOverLimit(a, a.positional[0])) return refused;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     printDevice(*gpu->context);

@@ -1,4 +1,5 @@
 // texmap reference and texmap compare: the CPU reference renderer, and the comparison of frames.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -6,19 +7,33 @@
 
 #include "commands.h"
 #include "core/compare.h"
+#include "core/frame_stream.h"
 #include "core/scene.h"
 #include "core/texture_frame.h"
 #include "core/texture_image.h"
+#include "memory_check.h"
 #include "reference/reference.h"
 
 namespace texmap::cli {
 
+// The reference is written in bands as it is made (reference.h renderBands, core/frame_stream.h),
+// so its memory is the scene's and one band's, whatever the size (docs/memory.md).
 int commandReference(const Args& a) {
     if (a.positional.size() != 1)
         return fail("reference takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".ref.exr" : a.out;
+    // Bands of kStreamBandBytes, or a quarter of a lower limit.
+    const uint64_t limit = memoryLimit(a);
+    const uint64_t bandBytes =
+        limit ? std::min(memory::kStreamBandBytes, limit / 4) : memory::kStreamBandBytes;
+    const int bandRows = memory::streamBandRows(a.width, a.height, bandBytes);
+    memory::Estimate estimate = sceneEstimate(*scene, false, true);
+    estimate.add(memory::referenceBand(a.width, bandRows, true));
+    if (int refused =
+            refuseOverLimit(a, estimate, describeRequest("reference", a.positional[0], a)))
+        return refused;
     Frame environment;
     reference::Options options;
     options.width = a.width;
@@ -33,21 +48,37 @@ int commandReference(const Args& a) {
         environment = textureToLinearFrame(*image);
         options.environment = &environment;
     }
+    const bool bounds = options.positionTolerance > 0.0 || options.footprintBounds;
+    auto writer = FrameStreamWriter::open(out, a.width, a.height, {true, bounds, bounds});
+    if (!writer) return fail(writer.error().message);
     const auto start = Clock::now();
-    auto frame = reference::render(*scene, options);
-    if (!frame) return fail(frame.error().message);
+    const Status rendered = reference::renderBands(
+        *scene, options, bandRows, [&](int, Frame& band) { return (*writer)->write(band); });
+    if (!rendered) return fail(rendered.error().message);
     const double ms = elapsedMs(start);
-    if (auto written = writeFrame(out, *frame); !written) return fail(written.error().message);
-    std::printf("reference %s: %dx%d, %d spp, %u threads, %.1f ms\nwrote %s\n", scene->path.c_str(),
-                a.width, a.height, a.spp,
-                a.threads ? unsigned(a.threads) : std::thread::hardware_concurrency(), ms,
-                out.c_str());
+    if (auto written = (*writer)->finish(); !written) return fail(written.error().message);
+    std::printf(
+        "reference %s: %dx%d, %d spp, %u threads, %.1f ms\nmemory: estimated peak %s (bands of "
+        "%d rows)\nwrote %s\n",
+        scene->path.c_str(), a.width, a.height, a.spp,
+        a.threads ? unsigned(a.threads) : std::thread::hardware_concurrency(), ms,
+        memory::formatBytes(estimate.total()).c_str(), bandRows, out.c_str());
     return 0;
 }
 
 int commandCompare(const Args& a) {
     if (a.positional.size() != 2)
         return fail("compare takes two images\n" + std::string(kUsage), kExitUsage);
+    // Both images read whole, and the diff image of the first's size.
+    memory::Estimate estimate;
+    const uint64_t actualPixels = memory::imagePixels(a.positional[0]);
+    estimate.add("image " + a.positional[0], actualPixels * memory::kReadFramePixelBytes);
+    estimate.add("image " + a.positional[1],
+                 memory::imagePixels(a.positional[1]) * memory::kReadFramePixelBytes);
+    estimate.add("diff image", actualPixels * (memory::kFramePixelBytes + 4));
+    if (int refused = refuseOverLimit(a, estimate,
+                                      "compare of " + a.positional[0] + " and " + a.positional[1]))
+        return refused;
     auto actual = readFrame(a.positional[0]);
     if (!actual) return fail(actual.error().message);
     auto expected = readFrame(a.positional[1]);

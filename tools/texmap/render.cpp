@@ -12,6 +12,7 @@
 #include "core/mesh_storage.h"
 #include "core/scene.h"
 #include "gpu/capture.h"
+#include "memory_check.h"
 #include "render_check.h"
 #include "view.h"
 
@@ -128,6 +129,10 @@ int commandExplain(const Args& a) {
         return fail("explain takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    memory::Estimate estimate = sceneEstimate(*scene, true, false);
+    estimate.add(memory::gpuCapture(a.width, a.height, samplesPerAxis(a)));
+    if (int refused = refuseOverLimit(a, estimate, describeRequest("explain", a.positional[0], a)))
+        return refused;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     const uint64_t mark = gpu->context->objects().mark();
@@ -165,6 +170,9 @@ int commandRender(const Args& a) {
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".png" : a.out;
+    if (int refused = refuseOverLimit(a, gpuFrameEstimate(a, *scene),
+                                      describeRequest("render", a.positional[0], a)))
+        return refused;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     printDevice(*gpu->context);

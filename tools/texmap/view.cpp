@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "memory_check.h"
 #include "viewer.h"
 
 namespace texmap::cli {
@@ -108,6 +109,7 @@ int commandView(const Args& a) {
     const std::string scene = a.positional.empty()
                                   ? std::string(TEXMAP_SOURCE_DIR) + "/assets/scenes/globe.json"
                                   : a.positional[0];
+    if (int refused = refuseViewOverLimit(a, scene)) return refused;
     int status = 0;
     uint64_t presented = 0;
     {

@@ -9,6 +9,7 @@
 #include "core/frame.h"
 #include "gpu/capture.h"
 #include "hot_reload.h"
+#include "memory_check.h"
 #include "view.h"
 
 namespace texmap::cli {
@@ -83,6 +84,9 @@ int commandRenderWatch(const Args& a) {
         return fail("render --watch takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    if (int refused = refuseOverLimit(a, gpuFrameEstimate(a, *scene),
+                                      describeRequest("render --watch", a.positional[0], a)))
+        return refused;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     printDevice(*gpu->context);
