@@ -47,13 +47,13 @@ TEST_F(Memory, RenderRefusesAboveTheLimit) {
 }
 
 TEST_F(Memory, RenderCheckCountsTheReference) {
-    // 320x240: the capture is 4.1 MB and the checked reference 7.8 MB; 6M lies between.
-    const std::string args =
-        "render '" + scene() + "' --size 320x240 --out '" + path("out.png") + "' --memory-limit 6M";
-    const CommandResult plain = runTexmap(args + " --no-validate --device nothing-matches");
-    EXPECT_EQ(plain.output.find("needs an estimated"), std::string::npos) << plain.output;
+    const std::string args = "render '" + scene() + "' --size 320x240 --out '" + path("out.png") +
+                             "' --memory-limit 1K";
+    const CommandResult plain = runTexmap(args);
     const CommandResult checked = runTexmap(args + " --check");
+    EXPECT_EQ(plain.exitCode, 1) << plain.output;
     EXPECT_EQ(checked.exitCode, 1) << checked.output;
+    EXPECT_EQ(plain.output.find("reference frame with bounds"), std::string::npos) << plain.output;
     EXPECT_NE(checked.output.find("reference frame with bounds"), std::string::npos)
         << checked.output;
 }
@@ -74,20 +74,25 @@ TEST_F(Memory, ReferenceRefusesAboveTheLimit) {
 }
 
 TEST_F(Memory, ReferenceStreamsASizeWhoseWholeFrameIsOverTheLimit) {
-    // 256x1024 held whole is 256 * 1024 * (53 + 48) bytes = 25.3 MiB; streamed in bands of a
-    // quarter of the limit it fits 8 MiB.
+    // 256x1024 held whole is 256 * 1024 * (53 + 48) bytes = 25.3 MiB beside the process's 140 MiB
+    // (memory_estimate.h kProcessBytes): over 160M. Streamed in bands of half what the limit
+    // leaves, it fits.
     const std::string out = path("tall.exr");
     const CommandResult run = runTexmap("reference '" + scene() +
-                                        "' --size 256x1024 --memory-limit 8M --out '" + out + "'");
+                                        "' --size 256x1024 --memory-limit 160M --out '" + out + "'");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("memory: estimated peak"), std::string::npos) << run.output;
-    EXPECT_NE(run.output.find("bands of 80 rows"), std::string::npos) << run.output;
+    const size_t bands = run.output.find("(bands of ");
+    ASSERT_NE(bands, std::string::npos) << run.output;
+    const int rows = std::stoi(run.output.substr(bands + 10));
+    EXPECT_GT(rows, 0);
+    EXPECT_LT(rows, 1024) << "one band: nothing was streamed";
     auto in = OIIO::ImageInput::open(out);
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().width, 256);
     EXPECT_EQ(in->spec().height, 1024);
     EXPECT_EQ(in->spec().nchannels, 12);
-    // The same request at 1K is refused: not even the scene and a band of one row fit.
+    // The same request at 1K is refused: not even the process and a band of one row fit.
     expectRefused("reference '" + scene() + "' --size 256x1024 --out '" + path("out.png") + "'",
                   "reference of ");
 }

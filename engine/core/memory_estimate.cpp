@@ -20,8 +20,22 @@
 
 namespace texmap::memory {
 
+namespace {
+
+// a * b, or the largest value where that overflows (a request too large to count is refused).
+uint64_t saturatingProduct(uint64_t a, uint64_t b) {
+    uint64_t product = 0;
+    return __builtin_mul_overflow(a, b, &product) ? UINT64_MAX : product;
+}
+
+}  // namespace
+
 void Estimate::add(const std::string& what, uint64_t bytes) {
     if (bytes > 0) terms.push_back({what, bytes});
+}
+
+void Estimate::addBase(const std::string& what, uint64_t bytes) {
+    terms.push_back({what, bytes, true});
 }
 
 void Estimate::add(const Estimate& other) {
@@ -30,7 +44,7 @@ void Estimate::add(const Estimate& other) {
 
 uint64_t Estimate::total() const {
     uint64_t sum = 0;
-    for (const Term& t : terms) sum += t.bytes;
+    for (const Term& t : terms) sum = sum > UINT64_MAX - t.bytes ? UINT64_MAX : sum + t.bytes;
     return sum;
 }
 
@@ -70,12 +84,12 @@ Estimate referenceBand(int width, int rows, bool streamed) {
 
 Estimate gpuCapture(int width, int height, int samplesPerAxis) {
     const uint64_t k = uint64_t(samplesPerAxis);
-    const uint64_t target = uint64_t(width) * k * uint64_t(height) * k;
+    const uint64_t target = saturatingProduct(uint64_t(width) * k, uint64_t(height) * k);
     const uint64_t pixels = uint64_t(width) * uint64_t(height);
     Estimate e;
     e.add("capture target " + std::to_string(width * k) + "x" + std::to_string(height * k) +
               " (colour, depth, read-back, frame)",
-          target * kCapturePixelBytes);
+          saturatingProduct(target, kCapturePixelBytes));
     if (k > 1) e.add("box-filtered frame", pixels * (kFramePixelBytes + 1 + 4));
     e.add("written image", pixels * 8);
     return e;
@@ -252,7 +266,7 @@ Result<uint64_t> parseByteSize(const std::string& text) {
         shift = 10 * int(index + 1);
     }
     const double bytes = std::ldexp(value, shift);
-    if (!(bytes >= 1.0) || bytes > 1.8e19) return bad();
+    if (!(bytes >= 1.0) || bytes >= 0x1p63) return bad();  // llround's range
     return uint64_t(std::llround(bytes));
 }
 
@@ -274,7 +288,13 @@ Status checkLimit(const Estimate& estimate, uint64_t limit, const std::string& r
                   const std::string& limitSource) {
     const uint64_t total = estimate.total();
     if (total <= limit) return Ok{};
-    std::vector<Term> largest = estimate.terms;
+    std::vector<Term> largest;
+    uint64_t base = 0;
+    for (const Term& t : estimate.terms)
+        if (t.base)
+            base += t.bytes;
+        else
+            largest.push_back(t);
     std::stable_sort(largest.begin(), largest.end(),
                      [](const Term& a, const Term& b) { return a.bytes > b.bytes; });
     std::ostringstream message;
@@ -283,6 +303,8 @@ Status checkLimit(const Estimate& estimate, uint64_t limit, const std::string& r
             << "); largest parts:";
     for (size_t i = 0; i < largest.size() && i < 3; ++i)
         message << (i ? "," : "") << " " << largest[i].what << " " << formatBytes(largest[i].bytes);
+    if (base)
+        message << "; beside " << formatBytes(base) << " the process holds before any request";
     message << ". Ask for less (--size, --spp) or set --memory-limit (docs/memory.md).";
     return makeError(message.str());
 }

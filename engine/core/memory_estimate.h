@@ -21,11 +21,13 @@ namespace memory {
 struct Term {
     std::string what;
     uint64_t bytes = 0;
+    bool base = false;  // held before any request (kProcessBytes, kVulkanDeviceBytes)
 };
 
 struct Estimate {
     std::vector<Term> terms;
     void add(const std::string& what, uint64_t bytes);
+    void addBase(const std::string& what, uint64_t bytes);
     void add(const Estimate& other);
     uint64_t total() const;
 };
@@ -46,6 +48,12 @@ inline constexpr uint64_t kReferenceTexelBytes = 32;
 // (two dvec3 bounds and two ids); a binary tree over n triangles has at most 2n - 1 nodes.
 inline constexpr uint64_t kBvhTriangleBytes = 3 * 24 + 8;
 inline constexpr uint64_t kBvhNodeBytes = 2 * 24 + 8;
+// What a process holds before any request, measured, not counted (the peak RSS, /usr/bin/time -v,
+// of the texmap executable on Debian 12, 2026-12-25, docs/memory.md): its code and libraries
+// (`texmap reference` at 64x48: 137 MiB), and the Vulkan device with lavapipe and the validation
+// layer on top (`texmap render` at 64x48: 223 MiB, so 86 MiB more).
+inline constexpr uint64_t kProcessBytes = uint64_t(140) << 20;
+inline constexpr uint64_t kVulkanDeviceBytes = uint64_t(90) << 20;
 // The reference streams its rows in bands of about this many bytes (reference.h renderBands).
 inline constexpr uint64_t kStreamBandBytes = uint64_t(64) << 20;
 
@@ -96,7 +104,8 @@ Result<uint64_t> parseByteSize(const std::string& text);
 std::string formatBytes(uint64_t bytes);
 
 // Ok when estimate.total() <= limit; else an error naming `request`, the estimate, its three
-// largest terms and the limit (`limitSource` says where the limit came from).
+// largest terms beside the base ones (which it sums), and the limit (`limitSource` says where the
+// limit came from).
 Status checkLimit(const Estimate& estimate, uint64_t limit, const std::string& request,
                   const std::string& limitSource);
 

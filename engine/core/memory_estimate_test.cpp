@@ -25,8 +25,7 @@ TEST(MemoryEstimate, MipChainsFollowTheSpecsSizing) {
 TEST(MemoryEstimate, PixelSizesAreTheFramesVectors) {
     EXPECT_EQ(kFramePixelBytes, sizeof(glm::vec4));
     // rgba, lower, upper, region, boundRules (core/frame.h).
-    EXPECT_EQ(kReferencePixelBytes,
-              3 * sizeof(glm::vec4) + sizeof(uint32_t) + sizeof(uint8_t));
+    EXPECT_EQ(kReferencePixelBytes, 3 * sizeof(glm::vec4) + sizeof(uint32_t) + sizeof(uint8_t));
 }
 
 TEST(MemoryEstimate, TheWholeReferenceFrameAt20000Squared) {
@@ -54,6 +53,9 @@ TEST(MemoryEstimate, GpuCaptureCountsTheLargerTarget) {
     const Estimate e = gpuCapture(1280, 720, 2);
     EXPECT_EQ(e.total(), uint64_t(3686400) * 53 + uint64_t(921600) * 21 + uint64_t(921600) * 8);
     EXPECT_EQ(gpuCapture(10, 10, 1).total(), uint64_t(100) * (53 + 8));
+    // The largest request the parser lets through (2^20 squared at 2^20 spp) saturates instead of
+    // wrapping round to a small number.
+    EXPECT_EQ(gpuCapture(1 << 20, 1 << 20, 1 << 10).total(), UINT64_MAX);
 }
 
 TEST(MemoryEstimate, ParsesSizesInBinaryUnits) {
@@ -64,7 +66,8 @@ TEST(MemoryEstimate, ParsesSizesInBinaryUnits) {
     EXPECT_EQ(*parseByteSize("1.5G"), uint64_t(3) << 29);
     EXPECT_EQ(*parseByteSize("1000"), 1000u);
     EXPECT_EQ(*parseByteSize("1000B"), 1000u);
-    for (const char* bad : {"", "G", "4X", "-1G", "0", "4GG", "1.2.3M", "0.1"})
+    for (const char* bad : {"", "G", "4X", "-1G", "0", "4GG", "1.2.3M", "0.1", "1e3", "8388608T",
+                            "99999999999999999999999"})
         EXPECT_FALSE(parseByteSize(bad)) << bad;
 }
 
@@ -82,14 +85,21 @@ TEST(MemoryEstimate, TheRefusalNamesTheEstimateTheLimitAndTheLargestParts) {
     e.add("nothing", 0);  // not a term
     EXPECT_EQ(e.terms.size(), 3u);
     EXPECT_TRUE(checkLimit(e, e.total(), "request", "given"));
-    const Status refused = checkLimit(e, uint64_t(1) << 30, "reference at 20000x20000",
-                                      "--memory-limit 1G");
+    const Status refused =
+        checkLimit(e, uint64_t(1) << 30, "reference at 20000x20000", "--memory-limit 1G");
     ASSERT_FALSE(refused);
     const std::string& m = refused.error().message;
     EXPECT_NE(m.find("reference at 20000x20000 needs an estimated 3.0 GiB"), std::string::npos)
         << m;
     EXPECT_NE(m.find("above the limit of 1.0 GiB (--memory-limit 1G)"), std::string::npos) << m;
-    EXPECT_NE(m.find("frame 3.0 GiB, bvh 1.0 MiB, small 1 B"), std::string::npos) << m;
+    EXPECT_NE(m.find("frame 3.0 GiB, bvh 1.0 MiB, small 1 B."), std::string::npos) << m;
+    // The process's own memory is summed apart, not listed as a part of the request.
+    e.addBase("libraries", uint64_t(2) << 30);
+    const std::string withBase = checkLimit(e, 1, "r", "l").error().message;
+    EXPECT_NE(withBase.find("needs an estimated 5.0 GiB"), std::string::npos) << withBase;
+    EXPECT_NE(withBase.find("frame 3.0 GiB, bvh 1.0 MiB, small 1 B; beside 2.0 GiB the process"),
+              std::string::npos)
+        << withBase;
 }
 
 TEST(MemoryEstimate, TheMachineHasSomeMemoryAvailable) {

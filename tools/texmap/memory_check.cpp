@@ -25,12 +25,21 @@ std::string describeRequest(const std::string& command, const std::string& scene
            std::to_string(a.height) + ", " + std::to_string(a.spp) + " spp";
 }
 
+memory::Estimate processEstimate(bool gpu) {
+    memory::Estimate e;
+    e.addBase("texmap's code and libraries", memory::kProcessBytes);
+    if (gpu) e.addBase("the Vulkan device and layers", memory::kVulkanDeviceBytes);
+    return e;
+}
+
 memory::Estimate sceneEstimate(const Scene& scene, bool gpu, bool reference) {
     memory::SceneSides sides;
     sides.gpu = gpu;
     sides.reference = reference;
     sides.gpuVertexBytes = sizeof(gpu::Vertex);
-    return memory::sceneParts(scene, sides);
+    memory::Estimate e = processEstimate(gpu);
+    e.add(memory::sceneParts(scene, sides));
+    return e;
 }
 
 memory::Estimate gpuFrameEstimate(const Args& a, const Scene& scene) {
@@ -41,7 +50,7 @@ memory::Estimate gpuFrameEstimate(const Args& a, const Scene& scene) {
 }
 
 int refuseBenchOverLimit(const Args& a, const std::string& name) {
-    memory::Estimate e;
+    memory::Estimate e = processEstimate(true);
     const uint64_t pixels = uint64_t(a.width) * uint64_t(a.height);
     if (name == "noise" || name == "filtering") {
         // Per lookup: its input (three vec4, 48 bytes) on the host and in a GPU buffer, and up to
@@ -72,7 +81,7 @@ int refuseViewOverLimit(const Args& a, const std::string& scenePath) {
 
 int refuseReportOverLimit(const Args& a, const std::vector<report::PlannedPoint>& points,
                           const std::vector<report::ReferenceRequest>& references) {
-    memory::Estimate e;
+    memory::Estimate e = processEstimate(true);
     uint64_t referenceBytes = 0;
     for (const report::ReferenceRequest& r : references)
         referenceBytes += memory::referenceBand(r.width, r.height, false).total();

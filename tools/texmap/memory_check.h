@@ -13,7 +13,9 @@
 namespace texmap::cli {
 
 // 0 when `estimate` fits the limit; else prints the refusal (the request, the estimate, its
-// largest parts, the limit and where it came from) and returns kExitError.
+// largest parts, the limit and where it came from) and returns kExitError. The estimates below
+// start with the process itself (memory::kProcessBytes), and kVulkanDeviceBytes where a device is
+// opened.
 int refuseOverLimit(const Args& a, const memory::Estimate& estimate, const std::string& request);
 // The limit in bytes: --memory-limit, else the machine's available memory (0: unknown).
 uint64_t memoryLimit(const Args& a);
@@ -24,6 +26,8 @@ std::string describeRequest(const std::string& command, const std::string& scene
 // The scene on the GPU (meshes at the renderer's vertex size, textures, cube) and/or in the
 // reference (BVH, double-precision textures).
 memory::Estimate sceneEstimate(const Scene& scene, bool gpu, bool reference);
+// The process, and with `gpu` the Vulkan device (memory_estimate.h: measured allowances).
+memory::Estimate processEstimate(bool gpu);
 
 // A GPU frame of the request's size and samples: the scene on the GPU and the capture; with
 // --check also the whole reference frame the check compares against.

@@ -24,12 +24,12 @@ int commandReference(const Args& a) {
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".ref.exr" : a.out;
-    // Bands of kStreamBandBytes, or a quarter of a lower limit.
-    const uint64_t limit = memoryLimit(a);
-    const uint64_t bandBytes =
-        limit ? std::min(memory::kStreamBandBytes, limit / 4) : memory::kStreamBandBytes;
-    const int bandRows = memory::streamBandRows(a.width, a.height, bandBytes);
+    // Bands of kStreamBandBytes, or of half what a lower limit leaves beside the scene.
     memory::Estimate estimate = sceneEstimate(*scene, false, true);
+    const uint64_t limit = memoryLimit(a), fixed = estimate.total();
+    uint64_t bandBytes = memory::kStreamBandBytes;
+    if (limit) bandBytes = limit > fixed ? std::min(bandBytes, (limit - fixed) / 2) : 0;
+    const int bandRows = memory::streamBandRows(a.width, a.height, bandBytes);
     estimate.add(memory::referenceBand(a.width, bandRows, true));
     if (int refused =
             refuseOverLimit(a, estimate, describeRequest("reference", a.positional[0], a)))
@@ -70,7 +70,7 @@ int commandCompare(const Args& a) {
     if (a.positional.size() != 2)
         return fail("compare takes two images\n" + std::string(kUsage), kExitUsage);
     // Both images read whole, and the diff image of the first's size.
-    memory::Estimate estimate;
+    memory::Estimate estimate = processEstimate(false);
     const uint64_t actualPixels = memory::imagePixels(a.positional[0]);
     estimate.add("image " + a.positional[0], actualPixels * memory::kReadFramePixelBytes);
     estimate.add("image " + a.positional[1],
