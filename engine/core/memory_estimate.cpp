@@ -67,18 +67,21 @@ int streamBandRows(int width, int height, uint64_t bandBytes) {
     return int(std::min<uint64_t>(rows, uint64_t(std::max(height, 1))));
 }
 
-Estimate referenceBand(int width, int rows, bool streamed) {
+Estimate referenceBand(int width, int rows, bool streamed, int writerThreads) {
     const uint64_t w = uint64_t(width), r = uint64_t(rows);
     Estimate e;
     if (!streamed) {
         e.add("reference frame with bounds", w * r * kReferencePixelBytes);
         e.add("reference frame as written", w * r * kReferenceExrPixelBytes);
+        e.add("OpenEXR's line buffers",
+              w * kExrWriterRowBytes * uint64_t(std::max(writerThreads, 1)));
         return e;
     }
     const std::string band =
         "reference band (" + std::to_string(rows) + (rows == 1 ? " row)" : " rows)");
     e.add(band + " with bounds and its neighbour rows", w * (r + 2) * kReferencePixelBytes);
     e.add(band + " as written", w * r * kReferenceExrPixelBytes);
+    e.add("OpenEXR's line buffers", w * kExrWriterRowBytes * uint64_t(std::max(writerThreads, 1)));
     return e;
 }
 

@@ -39,6 +39,10 @@ inline constexpr uint64_t kFramePixelBytes = 16;
 inline constexpr uint64_t kReferencePixelBytes = 3 * 16 + 4 + 1;
 // a reference pixel as written to EXR: R G B A region lower.RGB upper.RGB rules, 32-bit floats
 inline constexpr uint64_t kReferenceExrPixelBytes = 12 * 4;
+// OpenEXR's writer, per thread of its pool (OpenImageIO gives it every hardware thread): two line
+// buffers of 16 rows, each raw and compressed (at most the raw size), per pixel of a row
+// (measured: 29 MiB a buffer at 20000 pixels a row, docs/memory.md)
+inline constexpr uint64_t kExrWriterRowBytes = 2 * 16 * 2 * kReferenceExrPixelBytes;
 // a GPU capture, per pixel of the k-times larger target: the RGBA32F colour image (16), the
 // D32 depth image (4), the host read-back buffer (16), the frame read from it (16 + coverage 1)
 inline constexpr uint64_t kCapturePixelBytes = 16 + 4 + 16 + 16 + 1;
@@ -69,7 +73,8 @@ int streamBandRows(int width, int height, uint64_t bandBytes = kStreamBandBytes)
 // The reference's frame part: the whole frame with bounds and its written copy (writeFrame's
 // buffer), or, `streamed`, a band of `rows` rows with the rows above and below it (whose region
 // ids its bounds read) and the band as written.
-Estimate referenceBand(int width, int rows, bool streamed);
+// `writerThreads`: OpenEXR's threads (kExrWriterRowBytes each), std::thread::hardware_concurrency.
+Estimate referenceBand(int width, int rows, bool streamed, int writerThreads);
 // A GPU capture of width x height at k*k samples per pixel: the k-times larger target and its
 // read-back, the box-filtered frame and the written file's row buffer (EXR half: 8 bytes).
 Estimate gpuCapture(int width, int height, int samplesPerAxis);

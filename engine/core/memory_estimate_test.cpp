@@ -29,14 +29,20 @@ TEST(MemoryEstimate, PixelSizesAreTheFramesVectors) {
 }
 
 TEST(MemoryEstimate, TheWholeReferenceFrameAt20000Squared) {
+    // OpenEXR's two line buffers (one thread) of 16 rows, raw and compressed, at 48 bytes a pixel.
+    EXPECT_EQ(kExrWriterRowBytes, 2u * 16 * 2 * 48);
+    const uint64_t lineBuffers = uint64_t(20000) * 3072;
     // The request: 4e8 pixels at 53 + 48 bytes = 40.4e9 bytes held whole.
-    const Estimate whole = referenceBand(20000, 20000, false);
-    EXPECT_EQ(whole.total(), uint64_t(400000000) * (53 + 48));
+    const Estimate whole = referenceBand(20000, 20000, false, 1);
+    EXPECT_EQ(whole.total(), uint64_t(400000000) * (53 + 48) + lineBuffers);
     // Streamed: (64 MiB - 2 * 20000 * 53) / (20000 * (53 + 48)) = 32.17 -> 32 rows a band.
     EXPECT_EQ(streamBandRows(20000, 20000), 32);
-    const Estimate band = referenceBand(20000, 32, true);
-    EXPECT_EQ(band.total(), uint64_t(20000) * 34 * 53 + uint64_t(20000) * 32 * 48);
-    EXPECT_LE(band.total(), kStreamBandBytes);
+    const Estimate band = referenceBand(20000, 32, true, 1);
+    const uint64_t bandBytes = uint64_t(20000) * 34 * 53 + uint64_t(20000) * 32 * 48;
+    EXPECT_EQ(band.total(), bandBytes + lineBuffers);
+    EXPECT_LE(bandBytes, kStreamBandBytes);
+    // Two line buffers per OpenEXR thread.
+    EXPECT_EQ(referenceBand(20000, 32, true, 4).total(), bandBytes + 4 * lineBuffers);
 }
 
 TEST(MemoryEstimate, BandRowsStayInsideTheImage) {

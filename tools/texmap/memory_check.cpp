@@ -45,7 +45,9 @@ memory::Estimate sceneEstimate(const Scene& scene, bool gpu, bool reference) {
 memory::Estimate gpuFrameEstimate(const Args& a, const Scene& scene) {
     memory::Estimate e = sceneEstimate(scene, true, a.check);
     e.add(memory::gpuCapture(a.width, a.height, samplesPerAxis(a)));
-    if (a.check) e.add(memory::referenceBand(a.width, a.height, false));
+    if (a.check)  // held whole for the comparison (from the cache or rendered)
+        e.add("reference frame with bounds",
+              uint64_t(a.width) * uint64_t(a.height) * memory::kReferencePixelBytes);
     return e;
 }
 
@@ -84,7 +86,7 @@ int refuseReportOverLimit(const Args& a, const std::vector<report::PlannedPoint>
     memory::Estimate e = processEstimate(true);
     uint64_t referenceBytes = 0;
     for (const report::ReferenceRequest& r : references)
-        referenceBytes += memory::referenceBand(r.width, r.height, false).total();
+        referenceBytes += uint64_t(r.width) * uint64_t(r.height) * memory::kReferencePixelBytes;
     e.add(std::to_string(references.size()) + " reference frames", referenceBytes);
     memory::Estimate largest;
     for (const report::PlannedPoint& p : points) {

@@ -30,7 +30,8 @@ int commandReference(const Args& a) {
     uint64_t bandBytes = memory::kStreamBandBytes;
     if (limit) bandBytes = limit > fixed ? std::min(bandBytes, (limit - fixed) / 2) : 0;
     const int bandRows = memory::streamBandRows(a.width, a.height, bandBytes);
-    estimate.add(memory::referenceBand(a.width, bandRows, true));
+    estimate.add(memory::referenceBand(a.width, bandRows, true,
+                                       int(std::max(1u, std::thread::hardware_concurrency()))));
     if (int refused =
             refuseOverLimit(a, estimate, describeRequest("reference", a.positional[0], a)))
         return refused;
