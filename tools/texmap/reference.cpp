@@ -24,14 +24,17 @@ int commandReference(const Args& a) {
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".ref.exr" : a.out;
-    // Bands of kStreamBandBytes, or of half what a lower limit leaves beside the scene.
+    // Bands of kStreamBandBytes, or of half what a lower limit leaves beside the scene and the
+    // writer's fixed buffers (a band of no rows).
+    const int writerThreads = int(std::max(1u, std::thread::hardware_concurrency()));
     memory::Estimate estimate = sceneEstimate(*scene, false, true);
-    const uint64_t limit = memoryLimit(a), fixed = estimate.total();
+    const uint64_t limit = memoryLimit(a),
+                   fixed = estimate.total() +
+                           memory::referenceBand(a.width, 0, true, writerThreads).total();
     uint64_t bandBytes = memory::kStreamBandBytes;
     if (limit) bandBytes = limit > fixed ? std::min(bandBytes, (limit - fixed) / 2) : 0;
     const int bandRows = memory::streamBandRows(a.width, a.height, bandBytes);
-    estimate.add(memory::referenceBand(a.width, bandRows, true,
-                                       int(std::max(1u, std::thread::hardware_concurrency()))));
+    estimate.add(memory::referenceBand(a.width, bandRows, true, writerThreads));
     if (int refused =
             refuseOverLimit(a, estimate, describeRequest("reference", a.positional[0], a)))
         return refused;
