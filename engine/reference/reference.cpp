@@ -200,6 +200,7 @@ Result<Tracer> Tracer::create(const Scene& scene, const Frame* environment, int 
             triangles.push_back(tri);
         }
     }
+    tracer.openEdges_ = openEdgeMasks(triangles, scene.objects.size());
     tracer.bvh_ = std::make_shared<const Bvh>(std::move(triangles));
     tracer.materialContext_ = materialContext;
     tracer.bumpTextures_ = bumpTextures;
@@ -222,6 +223,12 @@ RayDifferential Tracer::rayDifferential(double px, double py, int width, int hei
 Sample Tracer::trace(double px, double py, int width, int height, int samplesPerAxis) const {
     const RayDifferential differential = rayDifferential(px, py, width, height, samplesPerAxis);
     return traceDirection(rayDirection(px, py, width, height), &differential);
+}
+
+Sample Tracer::traceBehind(double px, double py, int width, int height, int samplesPerAxis,
+                           double depth) const {
+    const RayDifferential differential = rayDifferential(px, py, width, height, samplesPerAxis);
+    return shade(rayDirection(px, py, width, height), &differential, nullptr, depth * (1.0 + 1e-9));
 }
 
 glm::dvec3 Tracer::background(const glm::dvec3& direction) const {
@@ -263,7 +270,7 @@ Sample Tracer::traceDirection(const glm::dvec3& direction,
 std::optional<std::pair<double, double>> Tracer::footprintInterval(double px, double py, int width,
                                                                    int height, int k) const {
     const glm::dvec3 centre = rayDirection(px, py, width, height);
-    const std::optional<RayHit> hit = closestHit(centre);
+    const std::optional<RayHit> hit = closestHit(centre, camera_.nearPlane);
     if (!hit) return std::nullopt;
     const Object& object = objects_[hit->object];
     const Mesh& mesh = hitMesh(*hit);
@@ -299,9 +306,9 @@ std::optional<std::pair<double, double>> Tracer::footprintInterval(double px, do
 }
 
 Sample Tracer::shade(const glm::dvec3& direction, const RayDifferential* differential,
-                     const double* objectFootprint) const {
+                     const double* objectFootprint, double tMin) const {
     Sample sample;
-    const std::optional<RayHit> hit = closestHit(direction);
+    const std::optional<RayHit> hit = closestHit(direction, tMin < 0.0 ? camera_.nearPlane : tMin);
     if (!hit) {
         sample.color = background(direction);
         return sample;
@@ -485,45 +492,57 @@ LightingTerms Tracer::shadingTerms(const Object& object, const RayHit& hit, cons
 namespace {
 
 // Frame::lower/upper: at pixels whose 3x3 neighbourhood holds more than one region id, the
-// per-channel extremes over each sample and the 8 points at +-delta around it (delta in the
-// sample grid's own pixels, so the bound follows the GPU's k-times larger render), averaged over
-// the k*k samples as the pixel value is; elsewhere the pixel value itself.
-// `frame` holds image rows [firstRow, firstRow + frame.height) of an image `imageHeight` rows high,
+// per-channel extremes over each sample, the 8 points at +-delta around it (delta in the sample
+// grid's own pixels, so the bound follows the GPU's k-times larger render) and one point inside
+// each triangle that meets the square of half-size delta around it (Tracer::coveringPositions:
+// the triangles the rasterizer's vertex snapping lets cover the sample), averaged over the k*k
+// samples as the pixel value is; elsewhere the pixel value itself.
+// `frame` holds image rows [firstRow, firstRow + frame.height) of an image `height` rows high,
 // with lower/upper set to rgba; the bounds are made for its rows [begin, end), whose neighbouring
 // rows it holds too (where the image has them).
-void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int firstRow,
-               int imageHeight, int begin, int end, int threads) {
+void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int firstRow, int height,
+               int begin, int end, int threads) {
     const int width = frame.width, k = options.samplesPerAxis;
     const double delta = options.positionTolerance / k;
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
     auto boundRow = [&](int row) {
-        const int y = begin + row;  // the frame's row; the image's is firstRow + y
-        const int imageY = firstRow + y;
+        const int local = begin + row, y = firstRow + local;  // the frame's row, the image's
         for (int x = 0; x < width; ++x) {
-            const uint32_t id = frame.region[size_t(y) * width + x];
+            const uint32_t id = frame.region[size_t(local) * width + x];
             bool discontinuity = false;
-            for (int ny = std::max(0, imageY - 1); ny <= std::min(imageHeight - 1, imageY + 1);
-                 ++ny)
+            for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
                 for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx) {
                     const uint32_t n = frame.region[size_t(ny - firstRow) * width + nx];
                     discontinuity = discontinuity || n != id || n == kMixedRegion;
                 }
             if (!discontinuity) continue;
             glm::dvec3 lowSum(0.0), highSum(0.0);
-            for (int j = 0; j < k; ++j)
-                for (int i = 0; i < k; ++i) {
-                    glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx) {
-                            const double px = x + (i + 0.5) / k + dx * delta;
-                            const double py = imageY + (j + 0.5) / k + dy * delta;
-                            const glm::dvec3 c = tracer.trace(px, py, width, imageHeight, k).color;
-                            low = glm::min(low, c);
-                            high = glm::max(high, c);
-                        }
-                    lowSum += low;
-                    highSum += high;
-                }
-            const size_t p = size_t(y) * width + x;
+            for (const glm::dvec2& offset : samples) {
+                glm::dvec3 low(std::numeric_limits<double>::infinity()), high(-low);
+                const double sx = x + offset.x, sy = y + offset.y;
+                const auto add = [&](const glm::dvec3& c) {
+                    low = glm::min(low, c);
+                    high = glm::max(high, c);
+                };
+                const auto include = [&](double px, double py) {
+                    const Sample s = tracer.trace(px, py, width, height, k);
+                    add(s.color);
+                    // A crack along an open edge of the hit's triangle: what lies behind.
+                    if (s.hit &&
+                        tracer.openEdgeNear(s.object, s.triangle, sx, sy, width, height, delta))
+                        add(tracer.traceBehind(px, py, width, height, k, s.depth).color);
+                };
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) include(sx + dx * delta, sy + dy * delta);
+                // Every triangle that may cover the sample within delta (a sliver may pass
+                // between the 9 points): a ray inside its part of the square.
+                for (const glm::dvec2& q : tracer.coveringPositions(sx, sy, width, height, delta))
+                    include(q.x, q.y);
+                lowSum += low;
+                highSum += high;
+            }
+            const size_t p = size_t(local) * width + x;
             frame.lower[p] = glm::vec4(glm::vec3(lowSum / double(k * k)), 1.0f);
             frame.upper[p] = glm::vec4(glm::vec3(highSum / double(k * k)), 1.0f);
             if (frame.lower[p] != frame.upper[p]) frame.boundRules[p] |= kRulePosition;
@@ -704,8 +723,13 @@ class SampleBounds {
         precision.absoluteCoordError = materialCoordinateError(m);
         const auto range =
             legalRange(*texture, s, l.coord, widenLodRange({lo, hi}, precision), precision);
-        low = glm::min(low, glm::dvec3(range.first) * centre.irradiance + centre.specular);
-        high = glm::max(high, glm::dvec3(range.second) * centre.irradiance + centre.specular);
+        // The albedo's range: the texel's times the material's factor (glTF's baseColorFactor),
+        // per channel at both ends (a factor below 0 would swap them).
+        const glm::dvec3 scale = materialTexelScale(m);
+        const glm::dvec3 albedoA = scale * glm::dvec3(range.first);
+        const glm::dvec3 albedoB = scale * glm::dvec3(range.second);
+        low = glm::min(low, glm::min(albedoA, albedoB) * centre.irradiance + centre.specular);
+        high = glm::max(high, glm::max(albedoA, albedoB) * centre.irradiance + centre.specular);
     }
 
     // The environment image seen in the background: the GPU computes the direction in float and
@@ -744,25 +768,25 @@ class SampleBounds {
 // samples like the pixel value, in one pass (each sample traced once for all the rules); `frame`
 // as for addBounds.
 void addSampleBounds(const SampleBounds& bounds, const Options& options, Frame& frame, int firstRow,
-                     int imageHeight, int begin, int end, int threads) {
+                     int height, int begin, int end, int threads) {
     const int width = frame.width, k = options.samplesPerAxis;
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
     auto boundRow = [&](int row) {
-        const int y = begin + row;
+        const int local = begin + row, y = firstRow + local;
         for (int x = 0; x < width; ++x) {
             glm::dvec3 lowSum(0.0), highSum(0.0);
             bool widened = false;
             uint8_t rules = 0;
-            for (int j = 0; j < k; ++j)
-                for (int i = 0; i < k; ++i) {
-                    glm::dvec3 low, high;
-                    rules |= bounds.widen(x + (i + 0.5) / k, firstRow + y + (j + 0.5) / k, width,
-                                          imageHeight, low, high);
-                    widened = widened || low != high;
-                    lowSum += low;
-                    highSum += high;
-                }
+            for (const glm::dvec2& offset : samples) {
+                glm::dvec3 low, high;
+                rules |= bounds.widen(x + offset.x, y + offset.y, width, height, low, high);
+                widened = widened || low != high;
+                lowSum += low;
+                highSum += high;
+            }
             if (!widened) continue;
-            const size_t p = size_t(y) * width + x;
+            const size_t p = size_t(local) * width + x;
             frame.boundRules[p] |= rules;
             for (int c = 0; c < 3; ++c) {
                 frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
@@ -773,29 +797,33 @@ void addSampleBounds(const SampleBounds& bounds, const Options& options, Frame& 
     parallelFor(end - begin, threads, boundRow);
 }
 
-// The frame's colour and region ids for image rows [firstRow, firstRow + frame.height). Each
-// pixel depends only on its own samples, summed in a fixed order, so the split of rows across
-// threads (or into bands) cannot change any bit of the result.
+// The frame's colour, coverage and region ids for image rows [firstRow, firstRow + frame.height)
+// of an image `height` rows high. Each pixel depends only on its own samples, summed in a fixed
+// order, so the split of rows across threads (or into bands) cannot change any bit of the result.
 void renderRows(const Tracer& tracer, const Options& options, Frame& frame, int firstRow,
-                int imageHeight, int threads) {
+                int height, int threads) {
     const int width = frame.width, k = options.samplesPerAxis;
-    auto renderRow = [&](int y) {
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
+    auto renderRow = [&](int local) {
+        const int y = firstRow + local;
         for (int x = 0; x < width; ++x) {
             glm::dvec3 sum(0.0);
+            int hits = 0;  // alpha: the fraction of the samples that see a surface (coverage)
             uint32_t region = kBackgroundRegion;
-            for (int j = 0; j < k; ++j) {
-                for (int i = 0; i < k; ++i) {
-                    const double px = x + (i + 0.5) / k, py = firstRow + y + (j + 0.5) / k;
-                    const Sample s = tracer.trace(px, py, width, imageHeight, k);
-                    sum += s.color;
-                    if (i == 0 && j == 0)
-                        region = s.region;
-                    else if (s.region != region)
-                        region = kMixedRegion;
-                }
+            for (size_t n = 0; n < samples.size(); ++n) {
+                const double px = x + samples[n].x, py = y + samples[n].y;
+                const Sample s = tracer.trace(px, py, width, height, k);
+                sum += s.color;
+                hits += s.hit ? 1 : 0;
+                if (n == 0)
+                    region = s.region;
+                else if (s.region != region)
+                    region = kMixedRegion;
             }
-            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), 1.0f);
-            frame.region[size_t(y) * width + x] = region;
+            frame.at(x, local) =
+                glm::vec4(glm::vec3(sum / double(k * k)), float(hits) / float(k * k));
+            frame.region[size_t(local) * width + x] = region;
         }
     };
     parallelFor(frame.height, threads, renderRow);
@@ -821,12 +849,30 @@ void dropRows(Frame& frame, int above, int below) {
 
 }  // namespace
 
+std::vector<glm::dvec2> pixelSampleOffsets(int samplesPerAxis, double samplePhase,
+                                           bool mirroredPhase) {
+    const int k = samplesPerAxis;
+    auto at = [&](int i) {
+        const double phase = mirroredPhase && 2 * i >= k ? 1.0 - samplePhase : samplePhase;
+        return (i + phase) / k;
+    };
+    std::vector<glm::dvec2> offsets;
+    offsets.reserve(size_t(k) * size_t(k));
+    for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) offsets.emplace_back(at(i), at(j));
+    return offsets;
+}
+
 Status renderBands(const Scene& scene, const Options& options, int bandRows, const BandSink& sink) {
     if (options.width <= 0 || options.height <= 0)
         return makeError("reference: image size must be positive, got " +
                          std::to_string(options.width) + "x" + std::to_string(options.height));
     if (options.samplesPerAxis < 1 || options.samplesPerAxis > 64)
         return makeError("reference: samplesPerAxis must be in [1, 64]");
+    if (!(options.samplePhase >= 0.0 && options.samplePhase < 1.0))
+        return makeError("reference: samplePhase must be in [0, 1)");
+    if (options.mirroredPhase && options.samplesPerAxis % 2 != 0)
+        return makeError("reference: a mirrored phase needs an even samplesPerAxis");
     if (options.threads < 0) return makeError("reference: threads must be >= 0");
     if (bandRows < 1) return makeError("reference: bands must have at least one row");
     int threads = options.threads > 0 ? options.threads

@@ -43,9 +43,17 @@ enum class FootprintRule {
 
 struct Options {
     int width = 0, height = 0;
-    // k: k*k stratified samples per pixel at ((i+0.5)/k, (j+0.5)/k) inside the pixel,
-    // box-averaged.
+    // k: k*k stratified samples per pixel at ((i+phase)/k, (j+phase)/k) inside the pixel,
+    // box-averaged (pixelSampleOffsets).
     int samplesPerAxis = 1;
+    // Where each sample sits in its 1/k x 1/k cell, in [0, 1) of the cell: 0.5 is its centre
+    // (where the GPU's k-times larger render samples).
+    double samplePhase = 0.5;
+    // The cells of the pixel's second half per axis (i >= k/2, k even) at 1 - samplePhase, so that
+    // the samples are symmetric about the pixel's centre (their mean is the centre): at phase
+    // 0.25 these are every other sample per axis of the 2k grid at phase 0.5 (indices 0, 2, ..,
+    // k - 2, then k + 1, k + 3, .., 2k - 1), one in each 1/k cell.
+    bool mirroredPhase = false;
     int threads = 0;  // 0 = std::thread::hardware_concurrency()
     // Latitude-longitude image (linear RGBA), used when scene.environment.image is set.
     const Frame* environment = nullptr;
@@ -69,10 +77,18 @@ struct Options {
     FootprintRule footprint = FootprintRule::FiniteDifferences;
 };
 
+// The offsets from a pixel's top-left corner of its samples, in the order they are summed (row
+// j, then column i): ((i + phase_i) / k, (j + phase_j) / k) for i, j in 0 .. k - 1, with
+// phase_i = samplePhase, or 1 - samplePhase for i >= k/2 when mirrored. render() and the bounds
+// sample exactly these.
+std::vector<glm::dvec2> pixelSampleOffsets(int samplesPerAxis, double samplePhase,
+                                           bool mirroredPhase = false);
+
 // `options` with the compute path's rules: exact shapes and the ray-differential footprint.
 Options computePathOptions(Options options);
 
-// Renders the scene: linear RGBA (alpha 1) and a region id per pixel. The result is the same,
+// Renders the scene: linear RGB, alpha the fraction of the pixel's samples that see a surface
+// (0 for background, as the GPU's coverage), and a region id per pixel. The result is the same,
 // bit for bit, for any thread count.
 Result<Frame> render(const Scene& scene, const Options& options);
 
@@ -86,7 +102,7 @@ Status renderBands(const Scene& scene, const Options& options, int bandRows, con
 
 // What one camera ray sees, in double precision (before the frame's float storage).
 struct Sample {
-    glm::dvec3 color{0.0};  // linear RGB; alpha is always 1
+    glm::dvec3 color{0.0};  // linear RGB (the frame's alpha counts the samples with `hit`)
     uint32_t region = kBackgroundRegion;
     bool hit = false;
     // The rest only for a hit.
@@ -153,6 +169,23 @@ class Tracer {
     std::optional<std::pair<double, double>> footprintInterval(double px, double py, int width,
                                                                int height,
                                                                int samplesPerAxis) const;
+    // Positions inside the image square [px - h, px + h] x [py - h, py + h], one per triangle
+    // whose projection meets the square (clipped at the near plane): the mean of the corners of
+    // that triangle's part of the square, so a ray there meets the triangle however thin it is.
+    // The position rule's own samples (a 3x3 grid over the square) can miss a sliver that the
+    // rasterizer's vertex snapping lets cover the sample (tracer_coverage.cpp).
+    std::vector<glm::dvec2> coveringPositions(double px, double py, int width, int height,
+                                              double h) const;
+    // Whether the hit's triangle has an open edge (one no other triangle of the scene shares,
+    // endpoint for endpoint: a mesh boundary or a T-junction) whose projection meets that square:
+    // there the rasterizer's vertex snapping may open a crack through which the surface behind
+    // shows (tracer_coverage.cpp). False for exact shapes.
+    bool openEdgeNear(uint32_t object, uint32_t triangle, double px, double py, int width,
+                      int height, double h) const;
+    // As trace, but what the ray sees beyond view depth `depth` (the next surface behind a hit
+    // there; a relative 1e-9 beyond it, so the hit's own coplanar neighbours are not it).
+    Sample traceBehind(double px, double py, int width, int height, int samplesPerAxis,
+                       double depth) const;
     const MaterialContext& materialContext() const { return *materialContext_; }
     // The environment cube (environment_cube.h), or null when the scene reflects nothing.
     const Texture* environmentCube() const { return environmentCube_.get(); }
@@ -171,14 +204,15 @@ class Tracer {
     // The nearest hit along the camera ray `direction`: the BVH's triangles and, with exact
     // shapes, the spheres and planes (exact_shapes.h, tracer_hits.cpp); an exact hit is the
     // triangle 0 of its tangent triangle, at barycentric (1, 0, 0).
-    std::optional<RayHit> closestHit(const glm::dvec3& direction) const;
+    std::optional<RayHit> closestHit(const glm::dvec3& direction, double tMin) const;
     // The mesh whose triangle a hit names: the object's, or for an exact shape the tangent
     // triangle of this thread's last closestHit.
     const Mesh& hitMesh(const RayHit& hit) const;
 
     Tracer() = default;
+    // tMin: the nearest view depth seen (< 0: the near plane).
     Sample shade(const glm::dvec3& direction, const RayDifferential* differential,
-                 const double* objectFootprint) const;
+                 const double* objectFootprint, double tMin = -1.0) const;
     glm::dvec3 background(const glm::dvec3& direction) const;
     // The material's normal `normal` bumped by its surface options (unchanged without a bump).
     glm::dvec3 bumpedShadingNormal(const Object& object, const RayHit& hit,
@@ -198,6 +232,9 @@ class Tracer {
     Environment environment_;
     const Frame* environmentImage_ = nullptr;  // set only when the scene uses one
     std::shared_ptr<const Bvh> bvh_;
+    // Per object and triangle: bit e set when edge e (corner e to corner e + 1) is open
+    // (openEdgeNear); filled from the BVH's world-space triangles.
+    std::vector<std::vector<uint8_t>> openEdges_;
     std::vector<uint32_t> exactObjects_;  // objects intersected as exact shapes
     std::shared_ptr<const MaterialContext> materialContext_;
     std::shared_ptr<const BumpTextures> bumpTextures_;

@@ -23,6 +23,7 @@ int commandReference(const Args& a) {
         return fail("reference takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    printSceneNotes(*scene);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".ref.exr" : a.out;
     // Bands of kStreamBandBytes, or of half what a lower limit leaves beside the scene and the
     // writer's fixed buffers (a band of no rows).
@@ -56,8 +57,15 @@ int commandReference(const Args& a) {
     auto writer = FrameStreamWriter::open(out, a.width, a.height, {true, bounds, bounds});
     if (!writer) return fail(writer.error().message);
     const auto start = Clock::now();
-    const Status rendered = reference::renderBands(
-        *scene, options, bandRows, [&](int, Frame& band) { return (*writer)->write(band); });
+    // As writeCapture: a PNG's alpha is 1 (the EXR keeps the coverage).
+    const bool png = std::filesystem::path(out).extension() == ".png" ||
+                     std::filesystem::path(out).extension() == ".PNG";
+    const Status rendered =
+        reference::renderBands(*scene, options, bandRows, [&](int, Frame& band) {
+            if (png)
+                for (glm::vec4& pixel : band.rgba) pixel.a = 1.0f;
+            return (*writer)->write(band);
+        });
     if (!rendered) return fail(rendered.error().message);
     const double ms = elapsedMs(start);
     if (auto written = (*writer)->finish(); !written) return fail(written.error().message);
