@@ -497,21 +497,23 @@ namespace {
 // each triangle that meets the square of half-size delta around it (Tracer::coveringPositions:
 // the triangles the rasterizer's vertex snapping lets cover the sample), averaged over the k*k
 // samples as the pixel value is; elsewhere the pixel value itself.
-void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int threads) {
-    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+// `frame` holds image rows [firstRow, firstRow + frame.height) of an image `height` rows high,
+// with lower/upper set to rgba; the bounds are made for its rows [begin, end), whose neighbouring
+// rows it holds too (where the image has them).
+void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int firstRow, int height,
+               int begin, int end, int threads) {
+    const int width = frame.width, k = options.samplesPerAxis;
     const double delta = options.positionTolerance / k;
     const std::vector<glm::dvec2> samples =
         pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
-    frame.lower = frame.rgba;
-    frame.upper = frame.rgba;
-    frame.boundRules.assign(frame.rgba.size(), 0);
-    auto boundRow = [&](int y) {
+    auto boundRow = [&](int row) {
+        const int local = begin + row, y = firstRow + local;  // the frame's row, the image's
         for (int x = 0; x < width; ++x) {
-            const uint32_t id = frame.region[size_t(y) * width + x];
+            const uint32_t id = frame.region[size_t(local) * width + x];
             bool discontinuity = false;
             for (int ny = std::max(0, y - 1); ny <= std::min(height - 1, y + 1); ++ny)
                 for (int nx = std::max(0, x - 1); nx <= std::min(width - 1, x + 1); ++nx) {
-                    const uint32_t n = frame.region[size_t(ny) * width + nx];
+                    const uint32_t n = frame.region[size_t(ny - firstRow) * width + nx];
                     discontinuity = discontinuity || n != id || n == kMixedRegion;
                 }
             if (!discontinuity) continue;
@@ -540,13 +542,13 @@ void addBounds(const Tracer& tracer, const Options& options, Frame& frame, int t
                 lowSum += low;
                 highSum += high;
             }
-            const size_t p = size_t(y) * width + x;
+            const size_t p = size_t(local) * width + x;
             frame.lower[p] = glm::vec4(glm::vec3(lowSum / double(k * k)), 1.0f);
             frame.upper[p] = glm::vec4(glm::vec3(highSum / double(k * k)), 1.0f);
             if (frame.lower[p] != frame.upper[p]) frame.boundRules[p] |= kRulePosition;
         }
     };
-    parallelFor(height, threads, boundRow);
+    parallelFor(end - begin, threads, boundRow);
 }
 
 // What the GPU may legitimately show at a sample beyond its exact value: the colour range over
@@ -762,17 +764,16 @@ class SampleBounds {
     SamplerState environmentSampler_;
 };
 
-// Widens lower/upper by SampleBounds, averaged over the k*k samples like the pixel value, in one
-// pass (each sample traced once for all the rules).
-void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& options, Frame& frame,
-                     int threads) {
-    SampleBounds bounds(tracer, scene, options);
-    bounds.addSurroundings(scene, options);
-    if (!bounds.needed()) return;
-    const int width = frame.width, height = frame.height, k = options.samplesPerAxis;
+// Widens lower/upper of the frame's rows [begin, end) by SampleBounds, averaged over the k*k
+// samples like the pixel value, in one pass (each sample traced once for all the rules); `frame`
+// as for addBounds.
+void addSampleBounds(const SampleBounds& bounds, const Options& options, Frame& frame, int firstRow,
+                     int height, int begin, int end, int threads) {
+    const int width = frame.width, k = options.samplesPerAxis;
     const std::vector<glm::dvec2> samples =
         pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
-    auto boundRow = [&](int y) {
+    auto boundRow = [&](int row) {
+        const int local = begin + row, y = firstRow + local;
         for (int x = 0; x < width; ++x) {
             glm::dvec3 lowSum(0.0), highSum(0.0);
             bool widened = false;
@@ -785,7 +786,7 @@ void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& op
                 highSum += high;
             }
             if (!widened) continue;
-            const size_t p = size_t(y) * width + x;
+            const size_t p = size_t(local) * width + x;
             frame.boundRules[p] |= rules;
             for (int c = 0; c < 3; ++c) {
                 frame.lower[p][c] = std::min(frame.lower[p][c], float(lowSum[c] / double(k * k)));
@@ -793,7 +794,57 @@ void addSampleBounds(const Tracer& tracer, const Scene& scene, const Options& op
             }
         }
     };
-    parallelFor(height, threads, boundRow);
+    parallelFor(end - begin, threads, boundRow);
+}
+
+// The frame's colour, coverage and region ids for image rows [firstRow, firstRow + frame.height)
+// of an image `height` rows high. Each pixel depends only on its own samples, summed in a fixed
+// order, so the split of rows across threads (or into bands) cannot change any bit of the result.
+void renderRows(const Tracer& tracer, const Options& options, Frame& frame, int firstRow,
+                int height, int threads) {
+    const int width = frame.width, k = options.samplesPerAxis;
+    const std::vector<glm::dvec2> samples =
+        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
+    auto renderRow = [&](int local) {
+        const int y = firstRow + local;
+        for (int x = 0; x < width; ++x) {
+            glm::dvec3 sum(0.0);
+            int hits = 0;  // alpha: the fraction of the samples that see a surface (coverage)
+            uint32_t region = kBackgroundRegion;
+            for (size_t n = 0; n < samples.size(); ++n) {
+                const double px = x + samples[n].x, py = y + samples[n].y;
+                const Sample s = tracer.trace(px, py, width, height, k);
+                sum += s.color;
+                hits += s.hit ? 1 : 0;
+                if (n == 0)
+                    region = s.region;
+                else if (s.region != region)
+                    region = kMixedRegion;
+            }
+            frame.at(x, local) =
+                glm::vec4(glm::vec3(sum / double(k * k)), float(hits) / float(k * k));
+            frame.region[size_t(local) * width + x] = region;
+        }
+    };
+    parallelFor(frame.height, threads, renderRow);
+}
+
+// Drops `above` rows from the top and `below` from the bottom of every per-pixel vector, in
+// place (no second copy of the band).
+void dropRows(Frame& frame, int above, int below) {
+    const size_t begin = size_t(above) * frame.width;
+    const size_t end = size_t(frame.height - below) * frame.width;
+    auto crop = [&](auto& v) {
+        if (v.empty()) return;
+        v.erase(v.begin() + end, v.end());
+        v.erase(v.begin(), v.begin() + begin);
+    };
+    crop(frame.rgba);
+    crop(frame.region);
+    crop(frame.lower);
+    crop(frame.upper);
+    crop(frame.boundRules);
+    frame.height -= above + below;
 }
 
 }  // namespace
@@ -812,7 +863,7 @@ std::vector<glm::dvec2> pixelSampleOffsets(int samplesPerAxis, double samplePhas
     return offsets;
 }
 
-Result<Frame> render(const Scene& scene, const Options& options) {
+Status renderBands(const Scene& scene, const Options& options, int bandRows, const BandSink& sink) {
     if (options.width <= 0 || options.height <= 0)
         return makeError("reference: image size must be positive, got " +
                          std::to_string(options.width) + "x" + std::to_string(options.height));
@@ -823,50 +874,53 @@ Result<Frame> render(const Scene& scene, const Options& options) {
     if (options.mirroredPhase && options.samplesPerAxis % 2 != 0)
         return makeError("reference: a mirrored phase needs an even samplesPerAxis");
     if (options.threads < 0) return makeError("reference: threads must be >= 0");
+    if (bandRows < 1) return makeError("reference: bands must have at least one row");
     int threads = options.threads > 0 ? options.threads
                                       : int(std::max(1u, std::thread::hardware_concurrency()));
     TEXMAP_TRY_ASSIGN(const Tracer tracer,
                       Tracer::create(scene, options.environment, threads, options.exactShapes));
-
-    const int width = options.width, height = options.height, k = options.samplesPerAxis;
-    const std::vector<glm::dvec2> samples =
-        pixelSampleOffsets(k, options.samplePhase, options.mirroredPhase);
-    Frame frame(width, height);
-    frame.region.assign(size_t(width) * height, kBackgroundRegion);
-
-    // Each pixel depends only on its own samples, summed in a fixed order, so the split of rows
-    // across threads cannot change any bit of the result.
-    auto renderRow = [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            glm::dvec3 sum(0.0);
-            int hits = 0;  // alpha: the fraction of the samples that see a surface (coverage)
-            uint32_t region = kBackgroundRegion;
-            for (size_t n = 0; n < samples.size(); ++n) {
-                const double px = x + samples[n].x, py = y + samples[n].y;
-                const Sample s = tracer.trace(px, py, width, height, k);
-                sum += s.color;
-                hits += s.hit ? 1 : 0;
-                if (n == 0)
-                    region = s.region;
-                else if (s.region != region)
-                    region = kMixedRegion;
-            }
-            frame.at(x, y) = glm::vec4(glm::vec3(sum / double(k * k)), float(hits) / float(k * k));
-            frame.region[size_t(y) * width + x] = region;
-        }
-    };
-
-    threads = std::min(threads, height);
-    parallelFor(height, threads, renderRow);
-    if (options.positionTolerance > 0.0) addBounds(tracer, options, frame, threads);
+    // Made once for all the bands (its cubes are the costly part).
+    std::optional<SampleBounds> sampleBounds;
     if (options.footprintBounds) {
-        if (!frame.hasBounds()) {
-            frame.lower = frame.rgba;
-            frame.upper = frame.rgba;
-            frame.boundRules.assign(frame.rgba.size(), 0);
-        }
-        addSampleBounds(tracer, scene, options, frame, threads);
+        sampleBounds.emplace(tracer, scene, options);
+        sampleBounds->addSurroundings(scene, options);
     }
+    const bool positionBounds = options.positionTolerance > 0.0;
+    const bool bounds = positionBounds || options.footprintBounds;
+
+    const int width = options.width, height = options.height;
+    for (int first = 0; first < height; first += bandRows) {
+        const int last = std::min(height, first + bandRows);
+        // The position bounds read the region ids of the rows above and below.
+        const int above = positionBounds && first > 0 ? 1 : 0;
+        const int below = positionBounds && last < height ? 1 : 0;
+        Frame band(width, last - first + above + below);
+        band.region.assign(band.rgba.size(), kBackgroundRegion);
+        const int bandThreads = std::min(threads, band.height);
+        renderRows(tracer, options, band, first - above, height, bandThreads);
+        if (bounds) {
+            band.lower = band.rgba;
+            band.upper = band.rgba;
+            band.boundRules.assign(band.rgba.size(), 0);
+        }
+        const int begin = above, end = band.height - below;
+        if (positionBounds)
+            addBounds(tracer, options, band, first - above, height, begin, end, bandThreads);
+        if (sampleBounds && sampleBounds->needed())
+            addSampleBounds(*sampleBounds, options, band, first - above, height, begin, end,
+                            bandThreads);
+        dropRows(band, above, below);
+        TEXMAP_TRY(sink(first, band));
+    }
+    return Ok{};
+}
+
+Result<Frame> render(const Scene& scene, const Options& options) {
+    Frame frame;
+    TEXMAP_TRY(renderBands(scene, options, std::max(options.height, 1), [&](int, Frame& band) {
+        frame = std::move(band);
+        return Status(Ok{});
+    }));
     return frame;
 }
 

@@ -14,6 +14,7 @@
 #include "core/mesh_storage.h"
 #include "core/scene.h"
 #include "gpu/capture.h"
+#include "memory_check.h"
 #include "render_check.h"
 #include "view.h"
 
@@ -144,6 +145,10 @@ int commandExplain(const Args& a) {
         return fail("explain takes one scene file\n" + std::string(kUsage), kExitUsage);
     auto scene = loadScene(a.positional[0], a.overrides);
     if (!scene) return fail(scene.error().message);
+    memory::Estimate estimate = sceneEstimate(*scene, true, false);
+    estimate.add(memory::gpuCapture(a.width, a.height, samplesPerAxis(a)));
+    if (int refused = refuseOverLimit(a, estimate, describeRequest("explain", a.positional[0], a)))
+        return refused;
     printSceneNotes(*scene);
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
@@ -183,6 +188,9 @@ int commandRender(const Args& a) {
     if (!scene) return fail(scene.error().message);
     printSceneNotes(*scene);
     const std::string out = a.out.empty() ? "out/" + scene->name + ".png" : a.out;
+    if (int refused = refuseOverLimit(a, gpuFrameEstimate(a, *scene),
+                                      describeRequest("render", a.positional[0], a)))
+        return refused;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     printDevice(*gpu->context);
