@@ -286,11 +286,15 @@ INSTANTIATE_TEST_SUITE_P(ExampleScenes, PathsAgree, ::testing::ValuesIn(exampleS
 
 // Sabotage: a zero footprint (no ray differentials) must fail where the footprint matters, inside
 // the pixels of the rule that depends on it (README, the sabotage table).
+// Measured at 320x180 when the rule was checked: filtering.json 24860 failing, 24854 in the
+// texture rule's pixels; noise_far.json 982 and noise.json 4363, of which 357 and 367 in the
+// position rule's (the rest in pixels no rule widens: the footprint rule has none here).
 struct DifferentialsCase {
     const char* file;
     int minFailing;
     int rule;  // BoundRule index: the footprint rule has no pixels on this path, so texture (2) or
                // position (0) where the octave clamp changes the colour at a boundary; -1: none
+    int minInRule;  // failing pixels inside the pixels that rule widened, at least
     const char* label;
 };
 
@@ -311,18 +315,23 @@ TEST_P(ComputeSabotage, ZeroFootprintFails) {
         std::printf(", %zu in %s", s.ruleFailing[r], boundRuleName(r));
     std::printf("\n");
     EXPECT_GE(s.failing, size_t(c.minFailing)) << "the defect went unnoticed";
+    if (c.rule >= 0) {
+        EXPECT_GE(s.ruleFailing[c.rule], size_t(c.minInRule))
+            << "the defect is not caught inside the pixels the " << boundRuleName(c.rule)
+            << " rule widens";
+    }
 }
 
 void PrintTo(const DifferentialsCase& c, std::ostream* os) {
     *os << c.file;
 }
 
-INSTANTIATE_TEST_SUITE_P(Defects, ComputeSabotage,
-                         ::testing::Values(DifferentialsCase{"noise_far.json", 300, -1, "NoiseFar"},
-                                           DifferentialsCase{"noise.json", 100, -1, "Noise"},
-                                           DifferentialsCase{"filtering.json", 3000, 2,
-                                                             "Filtering"}),
-                         [](const auto& param) { return std::string(param.param.label); });
+INSTANTIATE_TEST_SUITE_P(
+    Defects, ComputeSabotage,
+    ::testing::Values(DifferentialsCase{"noise_far.json", 300, -1, 0, "NoiseFar"},
+                      DifferentialsCase{"noise.json", 100, -1, 0, "Noise"},
+                      DifferentialsCase{"filtering.json", 3000, 2, 12000, "Filtering"}),
+    [](const auto& param) { return std::string(param.param.label); });
 
 // Sabotage: the bumped normal left unnormalised must fail on this path too (its shade pass runs
 // the fragment path's bump code), as it does on the raster path (tests/sabotage_test.cpp).

@@ -9,6 +9,7 @@
 
 #include "core/scene.h"
 #include "gpu_fixture.h"
+#include "sabotage_regions.h"
 #include "scene_comparison.h"
 
 namespace texmap {
@@ -66,6 +67,15 @@ TEST_F(Culling, CullingEveryMeshFails) {
     // The sky sphere's inside, the plane's underside and the cut sphere's inside vanish: about
     // half of the 55,506 measured when written.
     EXPECT_GE(result->stats.failing, 27000u) << "the defect went unnoticed";
+    // On the four objects that blind culling breaks (the mirrored cube, whose winding the
+    // defect does not turn over, so its front faces go; the plane, the cut sphere, the sky
+    // sphere) and none on the closed cube seen from outside, whose culling is right (tests/
+    // sabotage_regions.h: a pixel next to a broken object counts as its) [55506 on the four,
+    // 0 elsewhere, when written; 538 of them on the mirrored cube].
+    const test::RegionFailures on = test::failuresOnObjects(*scene, result->diff, {1, 2, 3, 4});
+    std::printf("  %zu failing on the objects it breaks, %zu elsewhere\n", on.inside, on.outside);
+    EXPECT_GE(on.inside, 27000u) << "the defect is not caught on the objects it breaks";
+    EXPECT_EQ(on.outside, 0u) << "the comparison fails on the closed cube, whose culling is right";
 }
 
 }  // namespace

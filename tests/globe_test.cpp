@@ -114,6 +114,10 @@ TEST_F(Globe, NoSeamWhereUWrapsWithMipmaps) {
                 deviation, badDeviation, bad->stats.failing);
     EXPECT_GT(badDeviation, 0.05);
     EXPECT_GT(bad->stats.failing, 60u);
+    std::printf("  with the naive derivative: %zu failing in the texture rule's pixels\n",
+                bad->stats.ruleFailing[2]);
+    // The wrong LOD is the texture rule's to catch [163 failing, 162 in its pixels, written].
+    EXPECT_GT(bad->stats.ruleFailing[2], 60u) << "not caught inside the texture rule's pixels";
 }
 
 // Straight down at each pole (and up at the other from below): no NaN, within the bounds.

@@ -169,8 +169,14 @@ TEST_F(Meshes, ModelFarFromTheOriginMatchesTheReference) {
                                              RendererOptions{.defects = {"world-space-float32"}});
     ASSERT_TRUE(broken) << broken.error().message;
     EXPECT_GT(broken->stats.failing, 2500u) << formatStats(broken->stats, CompareOptions{});
-    std::printf("world-space-float32 on the box at 1e6: %zu failing pixels\n",
+    std::printf("world-space-float32 on the box at 1e6: %zu failing pixels",
                 size_t(broken->stats.failing));
+    for (int r = 0; r < kBoundRuleCount; ++r)
+        std::printf(", %zu in %s", broken->stats.ruleFailing[r], boundRuleName(r));
+    std::printf("\n");
+    // The box's textured faces move under their texels: the texture rule's pixels [5341 of the
+    // 5583 when written; 73 in the position rule's, its edges].
+    EXPECT_GT(broken->stats.ruleFailing[2], 2600u) << "not caught inside the texture rule's pixels";
 }
 
 }  // namespace

@@ -1,11 +1,14 @@
 // Sabotage: each deliberate GPU-side defect (engine/core/defects.h; the reference never sees it)
 // must make the comparison with the reference FAIL, with at least the stated number of failing
 // pixels, and inside the pixels that the bound rule it targets widens: a bound that hides a defect
-// landing in its own pixels would be too wide. Every bound rule (frame.h, BoundRule) is hit by at
-// least one defect here. Later features add their defects to this list.
+// landing in its own pixels would be too wide; a defect whose pixels no rule widens (lighting,
+// geometry) fails on the objects it breaks and nowhere else (tests/sabotage_regions.h). Every bound
+// rule (frame.h, BoundRule) is hit by at least one defect here. Later features add their defects to
+// this list.
 #include <gtest/gtest.h>
 
 #include "gpu_fixture.h"
+#include "sabotage_regions.h"
 #include "scene_comparison.h"
 
 namespace texmap {
@@ -20,6 +23,13 @@ struct SabotageCase {
                         // or -1: the defect targets no widened pixels in particular
     int minInRule;      // failing pixels inside the pixels that rule widened, at least
     const char* label;  // names the test
+    // For a defect whose pixels no rule widens (lighting, geometry, a material's precision): the
+    // objects it breaks (indices into the scene's objects; empty: not checked), the failing
+    // pixels on them at least and elsewhere at most (tests/sabotage_regions.h).
+    std::set<uint32_t> objects = {};
+    int minOnObjects = 0;
+    int maxElsewhere = 0;
+    bool soup = false;  // draw the meshes as triangle soups (RendererOptions::soup)
 };
 
 void PrintTo(const SabotageCase& c, std::ostream* os) {
@@ -35,6 +45,7 @@ TEST_P(Sabotage, ComparisonFails) {
     ASSERT_TRUE(scene) << scene.error().message;
     RendererOptions options;
     options.defects = {c.defect};
+    options.soup = c.soup;
     auto result = test::compareWithReference(ctx(), compiler(), *scene, 320, 180, 1, options);
     ASSERT_TRUE(result) << result.error().message;
     const CompareStats& s = result->stats;
@@ -44,10 +55,25 @@ TEST_P(Sabotage, ComparisonFails) {
         std::printf(", %zu in %s", s.ruleFailing[r], boundRuleName(r));
     std::printf("\n");
     EXPECT_GE(s.failing, size_t(c.minFailing)) << "the defect went unnoticed";
-    if (c.rule >= 0)
+    if (c.rule >= 0) {
         EXPECT_GE(s.ruleFailing[c.rule], size_t(c.minInRule))
             << "the defect is not caught inside the pixels the " << boundRuleName(c.rule)
             << " rule widens";
+    }
+    if (!c.objects.empty()) {
+        const test::RegionFailures on = test::failuresOnObjects(*scene, result->diff, c.objects);
+        std::printf("  %zu failing on the objects it breaks, %zu elsewhere\n", on.inside,
+                    on.outside);
+        EXPECT_GE(on.inside, size_t(c.minOnObjects))
+            << "the defect is not caught on the objects it breaks";
+        if (on.outside > size_t(c.maxElsewhere)) {
+            auto dir =
+                writeComparisonImages(test::testOutputDir(std::string("sabotage/") + c.label),
+                                      result->actual, result->expected, result->diff);
+            ADD_FAILURE() << on.outside << " failing pixels where the defect changes nothing; "
+                          << "images in " << (dir ? *dir : "(could not write)");
+        }
+    }
 }
 
 // bump.json's vector-map sphere with a map of (0, 0, -1) as raw vectors at strength 1: n' = N - N =
@@ -96,25 +122,43 @@ INSTANTIATE_TEST_SUITE_P(
                                                                                            // 2282]
         SabotageCase{
             "tiles-truncate", "tiles.json", {}, 13000, 0, 300, "TilesTruncate"},  // [25955, 613]
-        // The bumped normals keep their length (up to 2 for the vector map at strength 1).
-        SabotageCase{"bump-not-renormalized", "bump.json", {}, 1000, -1, 0, "BumpNotRenormalized"},
-        // The left sphere's map cancels N exactly (assets/textures/bump_cancel_raw.exr).
+        // The bumped normals keep their length (up to 2 for the vector map at strength 1): the
+        // lighting of all three bumped spheres, none of the background [7589 on them, 0 else].
+        SabotageCase{"bump-not-renormalized",
+                     "bump.json",
+                     {},
+                     3800,
+                     -1,
+                     0,
+                     "BumpNotRenormalized",
+                     {0, 1, 2},
+                     3800,
+                     0},
+        // The left sphere's map cancels N exactly (assets/textures/bump_cancel_raw.exr): NaN on
+        // it alone, the other two spheres' normals are never zero [4231 on it, 0 else].
         SabotageCase{"bump-zero-unguarded",
                      "bump.json",
                      {kCancellingBump},
-                     1000,
+                     2100,
                      -1,
                      0,
-                     "BumpZeroUnguarded"},
+                     "BumpZeroUnguarded",
+                     {0},
+                     2100,
+                     0},
         // The far marble plane with a noise offset of 1e6, where float32 keeps 1/16 of the
-        // fraction.
+        // fraction; the cube's (1e7) and the egg's (1e6) offsets go unreduced too: on the three
+        // objects, none on the background [12790: 12786 on the plane, 4 on the others].
         SabotageCase{"noise-offset-not-rebased",
                      "noise_far.json",
                      {"objects.0.material.offset=[1000000.0, 0.0, 0.0]"},
                      6000,  // [12790]
                      -1,
                      0,
-                     "NoiseOffsetNotRebased"},
+                     "NoiseOffsetNotRebased",
+                     {0, 1, 2},
+                     6000,
+                     0},
         // Environment mapping (envmap.json): the reflection about the flat triangle's normal
         // (the mirror sphere's facets, the box's bump ignored), and the cube's +X and -X faces
         // swapped (seen only in the reflections: the camera's skybox shows -Z, +Y and -Y).
@@ -134,23 +178,33 @@ INSTANTIATE_TEST_SUITE_P(
                      "CubeFaceSwapped"},
         // Displacement (displacement.json): each patch moves its copies of shared vertices
         // along its own face normal, so the tessellated sphere's patches part (cracks) and its
-        // surface sits elsewhere; the compute refinement shares its vertices and is unaffected.
+        // surface sits elsewhere. The compute refinement (the noise sphere) shares its vertices,
+        // so it does not crack, but it runs the same code and moves along face normals too (34
+        // of its pixels fail); the bump-only sphere, not displaced, must not fail [1223 on the
+        // two displaced spheres, 10 of them the tessellated one's without the defect, 0 else].
         SabotageCase{"displace-face-normal",
                      "displacement.json",
                      {},
                      600,  // [1224]
                      -1,
                      0,
-                     "DisplaceFaceNormal"},
+                     "DisplaceFaceNormal",
+                     {1, 2},
+                     600,
+                     0},
         // The lighting loop's bound is a specialization constant (common/lighting.glsl):
-        // built for one light, phong.json's spheres lose the other three lights' terms.
+        // built for one light, phong.json's spheres lose the other three lights' terms; the
+        // background is unlit [12686 on the spheres, 0 else].
         SabotageCase{"light-constants-first-only",
                      "phong.json",
                      {},
                      6000,  // [12686]
                      -1,
                      0,
-                     "LightConstantsFirstOnly"},
+                     "LightConstantsFirstOnly",
+                     {0, 1},
+                     6300,
+                     0},
         // HDR judged unclamped (docs/tolerances-point-values.md): the channels above 1 of the
         // final colour 2% and 5% too bright, the sky of environment.json's background (22333
         // pixels above 1). 2% is just over the 1.78% the threshold allows above 1.
@@ -167,7 +221,25 @@ INSTANTIATE_TEST_SUITE_P(
                      7500,  // [15411, 15411]
                      3,
                      7500,
-                     "HdrGain5Percent"}),
+                     "HdrGain5Percent"},
+        // Perspective interpolation: the receding plane's UVs interpolated linearly in screen
+        // space (noperspective) land in the texture rule's pixels, on the plane [22815 failing,
+        // 22815 in the texture rule, all on the plane].
+        SabotageCase{"uv-affine", "filtering.json", {}, 11000, 2, 11000, "UvAffine", {0}, 11000, 0},
+        // The flat soup welded back (soup_flat.json drawn as a soup): the faceted sphere's
+        // lighting turns smooth; the smooth sphere's normals are already shared [4916 on the
+        // faceted sphere, 0 else; 2760 of them in the position rule's pixels, its creases].
+        SabotageCase{"soup-smoothed-normals",
+                     "soup_flat.json",
+                     {},
+                     2400,
+                     -1,
+                     0,
+                     "SoupSmoothedNormals",
+                     {1},
+                     2400,
+                     0,
+                     true}),
     [](const auto& param) { return std::string(param.param.label); });
 
 }  // namespace
