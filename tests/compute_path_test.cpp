@@ -16,6 +16,7 @@
 #include "gpu/capture.h"
 #include "gpu/features/ray_cast.h"
 #include "gpu_fixture.h"
+#include "sabotage_regions.h"
 #include "scene_comparison.h"
 
 namespace texmap {
@@ -344,6 +345,11 @@ TEST_F(ComputePath, BumpNotRenormalizedFails) {
     std::printf("bump-not-renormalized on bump.json (compute path): %zu failing pixels\n",
                 result->stats.failing);
     EXPECT_GE(result->stats.failing, 500u) << "the defect went unnoticed";
+    // On the three bumped spheres and nowhere else (tests/sabotage_regions.h).
+    const test::RegionFailures on = test::failuresOnObjects(*scene, result->diff, {0, 1, 2});
+    std::printf("  %zu failing on the bumped spheres, %zu elsewhere\n", on.inside, on.outside);
+    EXPECT_GE(on.inside, 500u) << "the defect is not caught on the bumped spheres";
+    EXPECT_EQ(on.outside, 0u) << "the comparison fails where the defect changes nothing";
 }
 
 // What the compute path builds for a stripes-only scene, read from the object registry: no
