@@ -239,6 +239,20 @@ INSTANTIATE_TEST_SUITE_P(
                      {1},
                      2400,
                      0,
+                     true},
+        // Against the reference, not only another GPU frame (tests/meshes_test.cpp): each of
+        // triangles.json's meshes is one triangle, so the soup loses both objects, whose pixels
+        // show the background [16240 on the two, 0 else; 16189 in the texture rule's].
+        SabotageCase{"soup-drops-last-triangle",
+                     "triangles.json",
+                     {},
+                     8100,
+                     -1,
+                     0,
+                     "SoupDropsLastTriangle",
+                     {0, 1},
+                     8100,
+                     0,
                      true}),
     [](const auto& param) { return std::string(param.param.label); });
 
