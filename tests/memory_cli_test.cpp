@@ -47,8 +47,8 @@ TEST_F(Memory, RenderRefusesAboveTheLimit) {
 }
 
 TEST_F(Memory, RenderCheckCountsTheReference) {
-    const std::string args = "render '" + scene() + "' --size 320x240 --out '" + path("out.png") +
-                             "' --memory-limit 1K";
+    const std::string args =
+        "render '" + scene() + "' --size 320x240 --out '" + path("out.png") + "' --memory-limit 1K";
     const CommandResult plain = runTexmap(args);
     const CommandResult checked = runTexmap(args + " --check");
     EXPECT_EQ(plain.exitCode, 1) << plain.output;
@@ -78,8 +78,8 @@ TEST_F(Memory, ReferenceStreamsASizeWhoseWholeFrameIsOverTheLimit) {
     // (memory_estimate.h kProcessBytes): over 160M. Streamed in bands of half what the limit
     // leaves, it fits.
     const std::string out = path("tall.exr");
-    const CommandResult run = runTexmap("reference '" + scene() +
-                                        "' --size 256x1024 --memory-limit 160M --out '" + out + "'");
+    const CommandResult run = runTexmap(
+        "reference '" + scene() + "' --size 256x1024 --memory-limit 160M --out '" + out + "'");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("memory: estimated peak"), std::string::npos) << run.output;
     const size_t bands = run.output.find("(bands of ");
@@ -114,6 +114,7 @@ TEST_F(Memory, BenchmarksRefuseAboveTheLimit) {
         expectRefused(std::string("bench ") + name, std::string("bench ") + name + " at ");
     expectRefused("bench noise --size 4096x4096", "bench noise at 4096x4096");
     expectRefused("bench frames --frames 1 --no-glmark2", "bench frames at ");
+    expectRefused("bench sensitivity phong.json", "bench sensitivity at 160x90");
 }
 
 TEST_F(Memory, BenchReportRefusesAboveTheLimit) {

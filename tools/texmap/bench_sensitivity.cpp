@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "core/features.h"
+#include "memory_check.h"
 // The scene tests' comparison (reference options from the device's limits, the width caps), so
 // that the sweep measures exactly what the tests judge.
 #include "../../tests/scene_comparison.h"
@@ -196,6 +197,7 @@ int commandBenchSensitivity(int argc, char** argv) {
     if (a.width == 1280 && a.height == 720) a.width = 160, a.height = 90;  // the default size
     std::vector<std::string> names(a.positional.begin() + 1, a.positional.end());
     if (names.empty()) names = kDefaultScenes;
+    if (int refused = refuseBenchOverLimit(a, "sensitivity")) return refused;
     auto gpu = openGpu(a);
     if (!gpu) return fail(gpu.error().message);
     printDevice(*gpu->context);

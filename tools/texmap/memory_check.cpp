@@ -65,6 +65,11 @@ int refuseBenchOverLimit(const Args& a, const std::string& name) {
         e.add("bench envmap cube 1024^2 x 6", 6 * memory::mipChainTexels(1024, 1024) * 16);
         e.add(memory::gpuCapture(1024, 1024, 1));
         return refuseOverLimit(a, e, "bench envmap at its largest cube, 1024^2 x 6");
+    } else if (name == "sensitivity") {
+        // One scene at a time: its GPU frame and the reference with its bounds, held for every
+        // graded defect's comparison.
+        e.add(memory::gpuCapture(a.width, a.height, samplesPerAxis(a)));
+        e.add("reference frame with bounds", pixels * memory::kReferencePixelBytes);
     } else {
         e.add(memory::gpuCapture(a.width, a.height, samplesPerAxis(a)));
     }
