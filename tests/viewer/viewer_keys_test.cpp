@@ -57,13 +57,14 @@ void expectSameFrame(const Frame& actual, const Frame& expected, const std::stri
     CompareOptions options;
     options.acceptDiscontinuities = false;
     Frame diff;
-    auto stats = compareFrames(actual, expected, options, &diff);
+    const Frame shown = test::displayed(expected);
+    auto stats = compareFrames(actual, shown, options, &diff);
     ASSERT_TRUE(stats) << stats.error().message;
     std::printf("%s: viewer screenshot against headless: max %.2f/255, %zu pixels over 2/255\n",
                 name.c_str(), stats->maxAbs * 255.0, stats->overThreshold);
     if (stats->overThreshold > 0) {
-        auto dir = writeComparisonImages(test::testOutputDir("viewer-keys/" + name), actual,
-                                         expected, diff);
+        auto dir =
+            writeComparisonImages(test::testOutputDir("viewer-keys/" + name), actual, shown, diff);
         ADD_FAILURE() << formatStats(*stats, options) << "\nimages: " << (dir ? *dir : "");
     }
 }

@@ -74,7 +74,7 @@ TEST_P(ViewerSmoke, ThirtyFramesAResizeAndTheScreenshotIsTheHeadlessRender) {
     const Frame actual = test::readPng(shot);
     ASSERT_EQ(actual.width, kResized) << "the screenshot is not at the resized size";
     ASSERT_EQ(actual.height, kResizedHeight);
-    const Frame expected = headless(scene, kResized, kResizedHeight);
+    const Frame expected = test::displayed(headless(scene, kResized, kResizedHeight));
     ASSERT_EQ(expected.width, kResized);
     CompareOptions options;
     options.acceptDiscontinuities = false;

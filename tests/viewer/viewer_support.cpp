@@ -102,6 +102,12 @@ glm::dvec3 meanColor(const Frame& frame) {
     return frame.rgba.empty() ? sum : sum / double(frame.rgba.size());
 }
 
+Frame displayed(Frame frame) {
+    for (glm::vec4& c : frame.rgba)
+        c = glm::vec4(glm::clamp(glm::vec3(c), glm::vec3(0.0f), glm::vec3(1.0f)), c.a);
+    return frame;
+}
+
 Frame readPng(const std::string& path) {
     auto frame = readFrame(path);
     EXPECT_TRUE(frame) << path << ": " << (frame ? "" : frame.error().message);

@@ -49,6 +49,10 @@ class Workspace {
 glm::dvec3 meanColor(const Frame& frame);
 // Reads a PNG the viewer wrote; fails the test (and returns an empty frame) if it cannot.
 Frame readPng(const std::string& path);
+// The frame as a window shows it: RGB clamped to [0, 1]. The swapchain is UNORM, so a linear value
+// above 1 is shown as 1; compareFrames judges values above 1 unclamped (HDR), which a screenshot
+// cannot hold.
+Frame displayed(Frame frame);
 
 constexpr std::chrono::seconds kStepTimeout{120};  // one reload step on a loaded 2-core machine
 
