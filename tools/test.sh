@@ -42,7 +42,7 @@ if [[ "$stages" == *" sanitize "* ]]; then
   sanitize_build="$TEXMAP_ROOT/build-sanitize"
   # Only what the list below runs (not the viewer's tests): the sanitizer build is the slowest.
   TEXMAP_BUILD_TARGETS="texmap texmap_cpu_tests texmap_gpu_tests texmap_scene_fuzz_replay
-    texmap_gltf_fuzz_replay texmap_cli_fuzz_replay" \
+    texmap_gltf_fuzz_replay texmap_cli_fuzz_replay texmap_report_tests" \
     texmap_configure_and_build "$sanitize_build" "Release, ASan + UBSan" -DCMAKE_BUILD_TYPE=Release \
     -DTEXMAP_SANITIZE=ON
   # Any report fails the process: UBSan halts (the build also says -fno-sanitize-recover), ASan
