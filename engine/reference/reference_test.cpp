@@ -594,7 +594,9 @@ TEST(Reference, HalfCoveredPixelAveragesObjectAndBackground) {
     EXPECT_EQ(frame.region[0], kMixedRegion);
 }
 
-TEST(Reference, RendersA64x32SphereQuickly) {
+// Its time is printed, not asserted: speed is for benchmarks, never for timed tests (a 2 s limit
+// failed under ASan on a loaded 2-core machine).
+TEST(Reference, RendersA64x32SphereWithoutCracks) {
     const Scene scene = parse(R"({"camera": {"position": [0, 0, 3]},
         "objects": [{"mesh": {"type": "sphere", "rings": 32, "segments": 64},
                      "material": {"kind": "tiles", "size": 0.2, "colors": [[1, 1, 1], [0, 0, 0]]}}],
@@ -604,7 +606,6 @@ TEST(Reference, RendersA64x32SphereQuickly) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("320x240 sphere(32,64): %.3f s\n", seconds);
-    EXPECT_LT(seconds, 2.0);  // generous for loaded machines; typically a few tens of ms
     // No cracks: every pixel well inside the silhouette (angular radius asin(1/3)) is a hit.
     const Tracer tracer = tracerOk(scene);
     const double limit = 0.95 * std::tan(std::asin(1.0 / 3.0));
