@@ -62,7 +62,9 @@ TEST_F(FileAccess, AFileWithoutReadPermissionIsNotReadable) {
     const std::string file = write("locked.png", "x");
     ASSERT_EQ(::chmod(file.c_str(), 0), 0);
     // root opens it anyway (CAP_DAC_OVERRIDE): then there is nothing to see here.
-    if (std::ifstream(file).good()) GTEST_SKIP() << "this process reads files without permission";
+    if (std::ifstream(file).good())
+        GTEST_SKIP() << "running as root (CAP_DAC_OVERRIDE): a file without read permission is "
+                        "still readable, so the refusal cannot be provoked";
     const auto why = unreadableFileReason(file);
     ASSERT_TRUE(why.has_value());
     EXPECT_EQ(why->rfind("is not readable: ", 0), 0u) << *why;

@@ -1,19 +1,16 @@
 #include "frame.h"
 
-#include <unistd.h>
-
 #include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <system_error>
 
 #include "file_access.h"
+#include "frame_file.h"
 #include "json_reader.h"  // srgbToLinear, linearToSrgb
 
 namespace texmap {
@@ -21,37 +18,7 @@ namespace texmap {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
-uint8_t toByte(double unit) {
-    // !(x > 0) also catches NaN.
-    if (!(unit > 0.0)) return 0;
-    if (unit >= 1.0) return 255;
-    return uint8_t(std::lround(unit * 255.0));
-}
-
-// One EXR pixel in the file's native layout when region ids are written: the colour as half, the
-// id as a 32-bit float (ids below 2^24 are exact in a float's 24-bit significand).
-struct ExrPixelWithRegion {
-    Imath::half rgba[4];
-    float region;
-};
-static_assert(sizeof(ExrPixelWithRegion) == 12);
-
-// A name next to the target that keeps the extension (OIIO picks the format by it) and is unique
-// per process and call, so concurrent writers never share a temporary.
-fs::path temporaryPathFor(const fs::path& target) {
-    static std::atomic<unsigned> counter{0};
-    std::string name = target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter.fetch_add(1)) + target.extension().string();
-    return target.parent_path() / name;
-}
+using namespace frame_file;
 
 // Writes pixels in `spec` layout to `tmp`; on failure returns OIIO's reason.
 Status writeImage(const fs::path& tmp, const OIIO::ImageSpec& spec, OIIO::TypeDesc format,

@@ -1,54 +1,20 @@
 #include "frame_stream.h"
 
-#include <unistd.h>
-
 #include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <vector>
 
+#include "frame_file.h"
 #include "json_reader.h"  // linearToSrgb
 
 namespace texmap {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// As writeFrame: 0 for NaN and below, 255 from 1 up, else round(unit * 255).
-uint8_t toByte(double unit) {
-    if (!(unit > 0.0)) return 0;
-    if (unit >= 1.0) return 255;
-    return uint8_t(std::lround(unit * 255.0));
-}
-
-// The colour as half and the region id as a 32-bit float (writeFrame's layout with regions).
-struct ExrPixelWithRegion {
-    Imath::half rgba[4];
-    float region;
-};
-static_assert(sizeof(ExrPixelWithRegion) == 12);
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
-fs::path temporaryPathFor(const fs::path& target) {
-    static std::atomic<unsigned> counter{0};
-    std::string name = target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-s" +
-                       std::to_string(counter.fetch_add(1)) + target.extension().string();
-    return target.parent_path() / name;
-}
-
-}  // namespace
+using namespace frame_file;
 
 struct FrameStreamWriter::Impl {
     std::string path;
