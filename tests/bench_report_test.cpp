@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "report_csv.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,41 +49,7 @@ std::string scene(const char* name) {
 // The report's CSV as rows of column -> field (the plain subset of CSV the report writes: a
 // quoted field may hold commas and doubled quotes, never a newline).
 std::vector<std::map<std::string, std::string>> readCsv(const std::string& path) {
-    std::ifstream in(path);
-    std::string line;
-    std::vector<std::string> header;
-    std::vector<std::map<std::string, std::string>> rows;
-    auto split = [](const std::string& l) {
-        std::vector<std::string> fields(1);
-        bool quoted = false;
-        for (size_t i = 0; i < l.size(); ++i) {
-            if (quoted && l[i] == '"' && i + 1 < l.size() && l[i + 1] == '"') {
-                fields.back() += '"';
-                ++i;
-            } else if (l[i] == '"') {
-                quoted = !quoted;
-            } else if (l[i] == ',' && !quoted) {
-                fields.emplace_back();
-            } else {
-                fields.back() += l[i];
-            }
-        }
-        return fields;
-    };
-    if (!std::getline(in, line)) return rows;
-    header = split(line);
-    while (std::getline(in, line)) {
-        const auto fields = split(line);
-        if (fields.size() != header.size()) {
-            ADD_FAILURE() << path << ": a row has " << fields.size() << " fields, the header "
-                          << header.size();
-            continue;
-        }
-        std::map<std::string, std::string> row;
-        for (size_t i = 0; i < header.size(); ++i) row[header[i]] = fields[i];
-        rows.push_back(row);
-    }
-    return rows;
+    return texmap::test::readReportCsv(path);
 }
 
 // Each check reads the report that BenchReport.ShortReportEndToEnd made (one run: ctest runs

@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "report_csv.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -101,39 +103,10 @@ std::vector<std::string> reportArgs(const fs::path& out, const fs::path& cache,
     return args;
 }
 
-using Rows = std::vector<std::map<std::string, std::string>>;
+using Rows = texmap::test::CsvRows;
 
-// The report's CSV (the plain subset it writes: no newline inside a field).
 Rows readCsv(const fs::path& path) {
-    std::ifstream in(path);
-    std::string line;
-    Rows rows;
-    auto split = [](const std::string& l) {
-        std::vector<std::string> fields(1);
-        bool quoted = false;
-        for (size_t i = 0; i < l.size(); ++i) {
-            if (quoted && l[i] == '"' && i + 1 < l.size() && l[i + 1] == '"') {
-                fields.back() += '"';
-                ++i;
-            } else if (l[i] == '"') {
-                quoted = !quoted;
-            } else if (l[i] == ',' && !quoted) {
-                fields.emplace_back();
-            } else {
-                fields.back() += l[i];
-            }
-        }
-        return fields;
-    };
-    if (!std::getline(in, line)) return rows;
-    const auto header = split(line);
-    while (std::getline(in, line)) {
-        const auto fields = split(line);
-        std::map<std::string, std::string> row;
-        for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
-        rows.push_back(row);
-    }
-    return rows;
+    return texmap::test::readReportCsv(path.string());
 }
 
 // Every column but those that differ between two runs of the same point by nature: the times
